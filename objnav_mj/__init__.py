@@ -1,0 +1,8 @@
+"""objnav-mj: zero-shot object-goal navigation benchmark on procedural MuJoCo houses."""
+
+from objnav_mj.gl import select_gl_backend
+
+__version__ = "0.1.0"
+
+# MuJoCo reads MUJOCO_GL once, at import; pick a headless backend before anything imports it.
+select_gl_backend()

@@ -1,0 +1,79 @@
+"""The `objnav-bench` command. Thin: every command is a click command defined in its layer.
+
+Commands are imported lazily so that `objnav-bench --help` stays fast and a command's heavy
+dependencies (torch, rendering) load only when that command runs.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import click
+
+# name -> "module:attribute" of a click.Command (or click.Group)
+GENERATE_COMMANDS = {
+    "scenes": "objnav_mj.scenes.commands:generate_scenes",
+    "episodes": "objnav_mj.episodes.commands:generate_episodes",
+}
+SHOW_COMMANDS = {
+    "scene": "objnav_mj.scenes.commands:show_scene",
+    "episode": "objnav_mj.bench.viz.commands:show_episode",
+}
+TOP_COMMANDS = {
+    "validate": "objnav_mj.scenes.commands:validate",
+    "verify-split": "objnav_mj.episodes.commands:verify_split",
+    "freeze-split": "objnav_mj.episodes.commands:freeze_split",
+    "run": "objnav_mj.bench.commands:run",
+    "report": "objnav_mj.bench.commands:report",
+    "compare": "objnav_mj.bench.commands:compare",
+    "ablate": "objnav_mj.bench.commands:ablate",
+    "video": "objnav_mj.bench.viz.commands:video",
+    "serve-vlm": "objnav_mj.vlm.commands:serve_vlm",
+}
+
+
+class LazyGroup(click.Group):
+    """A click group whose subcommands are imported on first use."""
+
+    def __init__(self, *args: object, lazy: dict[str, str] | None = None, **kwargs: object):
+        super().__init__(*args, **kwargs)
+        self.lazy = dict(lazy or {})
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(super().list_commands(ctx)) | set(self.lazy))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name in self.lazy:
+            module_name, attr = self.lazy[cmd_name].split(":")
+            try:
+                module = importlib.import_module(module_name)
+            except ModuleNotFoundError as exc:
+                raise click.ClickException(
+                    f"command {cmd_name!r} is unavailable: {exc}"
+                ) from exc
+            return getattr(module, attr)
+        return super().get_command(ctx, cmd_name)
+
+
+@click.group(cls=LazyGroup, lazy=TOP_COMMANDS)
+@click.option("-v", "--verbose", count=True, help="More log output (-v info, -vv debug).")
+def main(verbose: int) -> None:
+    """objnav-bench: zero-shot ObjectNav benchmark on procedural MuJoCo houses."""
+    import logging
+
+    level = logging.WARNING - 10 * min(verbose, 2)
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+
+
+@main.group(cls=LazyGroup, lazy=GENERATE_COMMANDS)
+def generate() -> None:
+    """Generate scenes or episodes."""
+
+
+@main.group(cls=LazyGroup, lazy=SHOW_COMMANDS)
+def show() -> None:
+    """Draw a scene or an episode."""
+
+
+if __name__ == "__main__":
+    main()

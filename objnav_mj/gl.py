@@ -1,0 +1,62 @@
+"""Headless OpenGL backend selection for MuJoCo (EGL by default, OSMesa as fallback).
+
+MuJoCo decides its GL backend from `MUJOCO_GL` when `mujoco` is first imported, and a missing
+library otherwise surfaces as an obscure error deep inside PyOpenGL. This module picks a backend
+that exists on the machine and turns a failure into a message saying what to install.
+"""
+
+from __future__ import annotations
+
+import ctypes.util
+import os
+
+INSTALL_HINT = (
+    "Headless rendering needs Mesa's EGL or OSMesa. On Debian/Ubuntu install "
+    "`libegl1 libgl1-mesa-dri` (for MUJOCO_GL=egl) or `libosmesa6` (for MUJOCO_GL=osmesa)."
+)
+
+
+class GLBackendError(RuntimeError):
+    """No usable headless OpenGL backend; the message says what to install."""
+
+
+def _library_present(name: str) -> bool:
+    return ctypes.util.find_library(name) is not None
+
+
+def select_gl_backend() -> str:
+    """Set MUJOCO_GL to an available headless backend unless the user chose one; return it."""
+    chosen = os.environ.get("MUJOCO_GL", "").strip().lower()
+    if chosen:
+        return chosen
+    if _library_present("EGL"):
+        backend = "egl"
+    elif _library_present("OSMesa"):
+        backend = "osmesa"
+    else:
+        backend = "egl"  # fails later in make_gl_context with INSTALL_HINT
+    os.environ["MUJOCO_GL"] = backend
+    if backend == "osmesa":
+        os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+    elif backend == "egl":
+        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    return backend
+
+
+def make_gl_context(width: int, height: int) -> object:
+    """Create and make current a MuJoCo GLContext, raising GLBackendError with an install hint."""
+    backend = os.environ.get("MUJOCO_GL", "")
+    lib = {"egl": "EGL", "osmesa": "OSMesa"}.get(backend)
+    if lib is not None and not _library_present(lib):
+        raise GLBackendError(f"MUJOCO_GL={backend} but lib{lib} was not found. {INSTALL_HINT}")
+    try:
+        import mujoco
+
+        ctx = mujoco.GLContext(width, height)
+        ctx.make_current()
+    except Exception as exc:  # PyOpenGL raises many unrelated types here
+        raise GLBackendError(
+            f"could not create a MuJoCo OpenGL context with MUJOCO_GL={backend!r}: {exc}. "
+            f"{INSTALL_HINT}"
+        ) from exc
+    return ctx

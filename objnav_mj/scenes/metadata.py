@@ -1,0 +1,136 @@
+"""Scene metadata: the sidecar JSON written next to every scene MJCF, and the geom tag convention.
+
+Geom naming convention (also what a bring-your-own scene must follow):
+
+    obj<instance_id>_<category>[_<part>]      e.g. obj12_chair_seat, obj3_tv_monitor_screen
+
+`instance_id` is a non-negative integer unique in the scene, `category` a lower-case name that
+may contain underscores (tv_monitor); the optional part name is free text after the category
+when the category is known, otherwise everything after the id is the category. Structural geoms
+are named `floor_*`, `wall_*`, `ceiling_*`, `door_*`; they are obstacles but not objects.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+from pydantic import BaseModel, Field, ValidationError
+
+METADATA_SCHEMA_VERSION = 1
+
+OBJECT_GEOM_RE = re.compile(r"^obj(?P<id>\d+)_(?P<rest>[a-z][a-z0-9_]*)$")
+
+
+class SceneFileError(ValueError):
+    """A scene or metadata file is missing, truncated or inconsistent; names the file."""
+
+
+class Room(BaseModel):
+    """One room: polygon in world x/y metres (counter-clockwise, first point not repeated)."""
+
+    id: int
+    type: str
+    polygon: list[tuple[float, float]]
+
+
+class Door(BaseModel):
+    """A doorway between two rooms (room_b = -1 for the outside) as a segment on a wall."""
+
+    id: int
+    room_a: int
+    room_b: int
+    p0: tuple[float, float]
+    p1: tuple[float, float]
+    width: float
+
+
+class SceneObject(BaseModel):
+    """One object instance: its geoms are named obj<instance_id>_<category>_*."""
+
+    instance_id: int
+    category: str
+    room_id: int
+    position: tuple[float, float, float]
+    yaw: float
+    aabb_min: tuple[float, float, float]
+    aabb_max: tuple[float, float, float]
+
+
+class SceneMetadata(BaseModel):
+    """Everything the simulator and the episode sampler know about a scene beyond the MJCF."""
+
+    schema_version: int = METADATA_SCHEMA_VERSION
+    generator_version: str = ""
+    seed: int | None = None
+    floor_z: float = 0.0
+    bounds_min: tuple[float, float] = Field(description="x, y lower corner of the house")
+    bounds_max: tuple[float, float]
+    rooms: list[Room]
+    doors: list[Door] = []
+    objects: list[SceneObject]
+
+    def object_by_id(self) -> dict[int, SceneObject]:
+        """Instance id -> object."""
+        return {o.instance_id: o for o in self.objects}
+
+    def room_by_id(self) -> dict[int, Room]:
+        """Room id -> room."""
+        return {r.id: r for r in self.rooms}
+
+
+def metadata_path_for(xml_path: Path) -> Path:
+    """The sidecar JSON of a scene MJCF: same stem, .json suffix."""
+    return Path(xml_path).with_suffix(".json")
+
+
+def load_metadata(path: Path) -> SceneMetadata:
+    """Read and validate a metadata JSON, raising SceneFileError that names the file and field."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise SceneFileError(f"{path}: cannot read scene metadata: {exc.strerror}") from exc
+    try:
+        raw = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise SceneFileError(
+            f"{path}: not valid JSON (truncated or corrupt?) at line {exc.lineno}: {exc.msg}"
+        ) from exc
+    try:
+        meta = SceneMetadata.model_validate(raw)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        field = ".".join(str(p) for p in first["loc"])
+        raise SceneFileError(f"{path}: field {field!r}: {first['msg']}") from exc
+    if meta.schema_version != METADATA_SCHEMA_VERSION:
+        raise SceneFileError(
+            f"{path}: schema_version {meta.schema_version}, expected {METADATA_SCHEMA_VERSION}"
+        )
+    return meta
+
+
+def save_metadata(meta: SceneMetadata, path: Path) -> None:
+    """Write metadata deterministically (sorted keys, fixed float formatting via json)."""
+    Path(path).write_text(json.dumps(meta.model_dump(mode="json"), indent=1, sort_keys=True) + "\n")
+
+
+def parse_object_geom_name(
+    name: str, known_categories: set[str] | None = None
+) -> tuple[int, str] | None:
+    """Split an object geom name into (instance_id, category); None for non-object geoms.
+
+    With `known_categories`, the longest known category that prefixes the rest wins, so
+    `obj3_tv_monitor_screen` -> (3, "tv_monitor"); without, the rest up to the last `_` part
+    is ambiguous, so the whole rest is returned as the category.
+    """
+    m = OBJECT_GEOM_RE.match(name or "")
+    if m is None:
+        return None
+    instance_id, rest = int(m.group("id")), m.group("rest")
+    if known_categories:
+        for cat in sorted(known_categories, key=len, reverse=True):
+            if rest == cat or rest.startswith(cat + "_"):
+                return instance_id, cat
+    return instance_id, rest

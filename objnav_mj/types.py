@@ -1,0 +1,96 @@
+"""Plain data types shared by the simulator side and the agent side.
+
+This module is the only thing `objnav_mj.agent` and `objnav_mj.vlm` share with the simulator:
+it holds what an agent may observe, never ground truth.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import IntEnum
+
+import numpy as np
+
+TARGET_CATEGORIES: tuple[str, ...] = ("chair", "sofa", "bed", "toilet", "tv_monitor", "plant")
+"""HM3D's six ObjectNav goal categories (DESIGN.md, Constants)."""
+
+ROOM_TYPES: tuple[str, ...] = ("bedroom", "living room", "kitchen", "corridor", "bathroom")
+"""Room types named by the Full-CoT prompt; generated houses may add more (dining room, office)."""
+
+
+class Action(IntEnum):
+    """Discrete ObjectNav actions, numbered as in Habitat."""
+
+    STOP = 0
+    MOVE_FORWARD = 1
+    TURN_LEFT = 2
+    TURN_RIGHT = 3
+
+
+@dataclass(frozen=True)
+class CameraIntrinsics:
+    """Pinhole intrinsics of the egocentric RGB-D camera (pixels, metres, radians)."""
+
+    width: int
+    height: int
+    hfov: float
+    min_depth: float
+    max_depth: float
+
+    @property
+    def fx(self) -> float:
+        """Focal length in pixels along x."""
+        return self.width / (2.0 * math.tan(self.hfov / 2.0))
+
+    @property
+    def fy(self) -> float:
+        """Square pixels: same focal length along y."""
+        return self.fx
+
+    @property
+    def cx(self) -> float:
+        """Principal point x (image centre)."""
+        return (self.width - 1) / 2.0
+
+    @property
+    def cy(self) -> float:
+        """Principal point y (image centre)."""
+        return (self.height - 1) / 2.0
+
+    @property
+    def vfov(self) -> float:
+        """Vertical field of view implied by hfov and the aspect ratio."""
+        return 2.0 * math.atan(math.tan(self.hfov / 2.0) * self.height / self.width)
+
+
+@dataclass
+class Observation:
+    """One egocentric observation, everything the agent is allowed to see.
+
+    - rgb: uint8 HxWx3; depth: float32 HxW metres, 0.0 where out of [min_depth, max_depth];
+    - semantic: int32 HxW instance id, -1 for none; semantic_categories maps id -> category
+      (the agent reads it only through its detector);
+    - gps: (x, y) metres of the agent relative to its start pose, in the start frame
+      (x forward at start, y left); compass: heading relative to start, radians, CCW positive;
+    - camera_height: metres above the floor.
+    """
+
+    rgb: np.ndarray
+    depth: np.ndarray
+    semantic: np.ndarray
+    gps: np.ndarray
+    compass: float
+    objectgoal: str
+    intrinsics: CameraIntrinsics
+    camera_height: float
+    semantic_categories: dict[int, str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Detection:
+    """An object detection in the current frame, as the agent's detector reports it."""
+
+    category: str
+    confidence: float
+    mask: np.ndarray  # bool HxW

@@ -1,0 +1,80 @@
+"""The one small interface between the agent's policy and any vision-language model.
+
+A backend turns (images, prompt) into text. The request also carries a PerceptionContext of what
+the agent itself perceived (detections per image region, its obstacle map, its action history):
+real VLMs ignore it; the offline `prior` scorer reads it instead of pixels. Nothing here is
+ground truth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class RegionDetection:
+    """A detected category in one horizontal third of the egocentric image."""
+
+    category: str
+    region: str  # "left" | "center" | "right"
+    pixel_area: int
+    distance: float  # metres, median depth of the mask; nan when unknown
+    confidence: float = 1.0
+
+
+@dataclass
+class PerceptionContext:
+    """What the agent perceived this step, in its own frame (never privileged state).
+
+    obstacle_map: uint8 grid, 0 unknown, 1 free (explored), 2 obstacle; row = map y, col = map x.
+    agent_cell: (row, col) of the agent in obstacle_map; agent_heading: radians, map frame,
+    0 = +col, counter-clockwise positive (towards decreasing row... see agent.geometry).
+    """
+
+    target: str
+    detections: list[RegionDetection] = field(default_factory=list)
+    obstacle_map: np.ndarray | None = None
+    agent_cell: tuple[int, int] | None = None
+    agent_heading: float = 0.0
+    cells_per_metre: float = 20.0
+    action_history: list[str] = field(default_factory=list)
+    step: int = 0
+
+
+@dataclass
+class VLMRequest:
+    """Images (uint8 HxWx3 RGB, egocentric first, then the map image if sent) and the prompt."""
+
+    prompt: str
+    images: list[np.ndarray] = field(default_factory=list)
+    context: PerceptionContext | None = None
+
+
+@dataclass
+class VLMReply:
+    """The model's raw text plus cost figures recorded per exchange."""
+
+    text: str
+    latency_s: float
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    backend: str = ""
+    model: str = ""
+
+
+class VLMError(RuntimeError):
+    """The backend could not produce a reply (server unreachable, unknown model, ...)."""
+
+
+@runtime_checkable
+class VLMBackend(Protocol):
+    """images + prompt -> text."""
+
+    name: str
+
+    def complete(self, request: VLMRequest) -> VLMReply:
+        """Return the model's reply; raise VLMError with a one-line reason on failure."""
+        ...
