@@ -29,9 +29,10 @@ class RegionDetection:
 class PerceptionContext:
     """What the agent perceived this step, in its own frame (never privileged state).
 
-    obstacle_map: uint8 grid, 0 unknown, 1 free (explored), 2 obstacle; row = map y, col = map x.
-    agent_cell: (row, col) of the agent in obstacle_map; agent_heading: radians, map frame,
-    0 = +col, counter-clockwise positive (towards decreasing row... see agent.geometry).
+    obstacle_map: uint8 grid, 0 unknown, 1 free (explored), 2 obstacle, indexed [row, col] with
+    col = map x and row = map y (both increasing; draw with row 0 at the bottom for "y up").
+    agent_cell: (row, col) of the agent in obstacle_map; agent_heading: radians in the map's x/y
+    frame, 0 = +x (+col), counter-clockwise positive (towards +y, +row).
     """
 
     target: str
