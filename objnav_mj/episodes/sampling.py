@@ -1,0 +1,143 @@
+"""Episode sampling: start poses, balanced goal categories, reachable goals with view points."""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import math
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
+from objnav_mj.sim.collision import agent_collides
+from objnav_mj.sim.config import SimConfig
+from objnav_mj.sim.world import World
+from objnav_mj.types import TARGET_CATEGORIES
+
+log = logging.getLogger(__name__)
+
+
+class SamplingConfig(BaseModel):
+    """What makes a valid episode start."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    min_geodesic: float = Field(1.0, ge=0.0)
+    max_geodesic: float = Field(30.0, gt=0.0)
+    min_ratio: float = Field(1.0, ge=1.0, description="minimum geodesic / euclidean ratio")
+    categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
+    max_tries: int = Field(100, gt=0)
+
+
+def stable_hash(text: str) -> int:
+    """First 8 bytes of sha256 as an int (never Python's salted hash)."""
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "little")
+
+
+def scene_goals(world: World, categories: list[str]) -> dict[str, list[Goal]]:
+    """Category -> goals (instances with at least one view point), for categories present."""
+    meta = world.scene.metadata.object_by_id()
+    z = float(world.scene.metadata.floor_z)
+    out: dict[str, list[Goal]] = {}
+    for cat in categories:
+        ids = world.instances_of(cat)
+        if not ids:
+            continue
+        goals = []
+        for iid, vps in world.view_points(ids).items():
+            if len(vps) == 0:
+                continue
+            if iid in meta:
+                pos = tuple(float(v) for v in meta[iid].position)
+            else:
+                c = world.instance_shapes[iid].centroid
+                pos = (float(c.x), float(c.y), z)
+            goals.append(Goal(instance_id=iid, object_category=cat, position=pos,
+                              view_points=[(float(x), float(y), z) for x, y in vps]))
+        if goals:
+            out[cat] = goals
+    return out
+
+
+def sample_scene_episodes(
+    world: World,
+    scene_id: str,
+    count: int,
+    rng: np.random.Generator,
+    sampling: SamplingConfig | None = None,
+) -> list[Episode]:
+    """`count` episodes in one scene, goal categories cycled over a shuffled present set."""
+    sampling = sampling or SamplingConfig()
+    goals = scene_goals(world, sampling.categories)
+    grid = world.grid
+    z = float(world.scene.metadata.floor_z)
+    candidates: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for cat in goals:
+        field = world.category_field(cat)
+        ok = grid.navigable & np.isfinite(field)
+        ok &= (field >= sampling.min_geodesic) & (field <= sampling.max_geodesic)
+        cells = np.argwhere(ok)
+        if len(cells):
+            candidates[cat] = (cells, field)
+    cats = sorted(candidates)
+    if not cats:
+        log.warning("%s: no category has a reachable goal in range; no episodes", scene_id)
+        return []
+    order = [cats[i] for i in rng.permutation(len(cats))]
+    stem = Path(scene_id).stem
+    episodes = []
+    for j in range(count):
+        cat = order[j % len(order)]
+        cells, field = candidates[cat]
+        vps = np.concatenate([np.asarray(g.view_points)[:, :2] for g in goals[cat]])
+        for _ in range(sampling.max_tries):
+            cell = cells[int(rng.integers(len(cells)))]
+            xy = grid.cell_to_world(cell)
+            geo = float(field[cell[0], cell[1]])
+            euc = float(np.sqrt(((vps - xy) ** 2).sum(axis=1)).min())
+            ratio = geo / max(euc, 1e-6)
+            if ratio < sampling.min_ratio or agent_collides(world.scene, xy[0], xy[1], 0.0):
+                continue
+            yaw = float(rng.uniform(-math.pi, math.pi))
+            episodes.append(Episode(
+                episode_id=f"{stem}_{j:03d}", scene_id=scene_id,
+                start_position=(float(xy[0]), float(xy[1]), z),
+                start_rotation=yaw_to_quaternion(yaw), object_category=cat, goals=goals[cat],
+                info={"geodesic_distance": geo, "euclidean_distance": euc,
+                      "geodesic_to_euclidean_ratio": ratio},
+            ))
+            break
+        else:
+            log.warning("%s: no valid start for %s after %d tries", scene_id, cat,
+                        sampling.max_tries)
+    return episodes
+
+
+def generate_episodes_for_dir(
+    scenes_dir: Path,
+    per_scene: int,
+    seed: int,
+    config: SimConfig | None = None,
+    sampling: SamplingConfig | None = None,
+    scenes_root: Path | None = None,
+) -> list[Episode]:
+    """Episodes for every `*.xml` in a directory; scene ids relative to `scenes_root`.
+
+    Each scene draws from `default_rng([seed, stable_hash(scene_id)])`, so adding a scene
+    never changes another scene's episodes.
+    """
+    scenes_dir = Path(scenes_dir)
+    root = Path(scenes_root) if scenes_root is not None else scenes_dir.parent
+    config = config or SimConfig()
+    xmls = sorted(scenes_dir.glob("*.xml"))
+    if not xmls:
+        raise FileNotFoundError(f"{scenes_dir}: no scene *.xml files")
+    episodes: list[Episode] = []
+    for xml in xmls:
+        scene_id = xml.resolve().relative_to(root.resolve()).as_posix()
+        world = World(xml, config)
+        rng = np.random.default_rng([seed, stable_hash(scene_id)])
+        episodes += sample_scene_episodes(world, scene_id, per_scene, rng, sampling)
+    return episodes

@@ -1,0 +1,189 @@
+"""Episode files: Habitat-like gzipped JSON, validated on load, deterministic bytes on save.
+
+File layout (schema_version 1)::
+
+    {"schema_version": 1,
+     "goals_by_category": {"<scene_id>_<category>": [Goal, ...]},   # shared by episodes
+     "episodes": [{"episode_id", "scene_id", "start_position", "start_rotation",
+                   "object_category", "info": {...}}, ...]}
+
+As in Habitat's ObjectNav datasets, goals (with their view points) are stored once per scene
+and category and attached to every episode on load; an episode may instead carry its own
+`goals` list (hand-written files). `load_episodes` returns `Episode` objects with `goals` set.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+SCHEMA_VERSION = 1
+_DECIMALS = 4
+
+
+class EpisodeFileError(ValueError):
+    """An episode file is unreadable or inconsistent; names the file, episode and field."""
+
+
+class Goal(BaseModel):
+    """One goal instance with the navigable positions from which it is visible."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    instance_id: int = Field(ge=0)
+    object_category: str = Field(min_length=1)
+    position: tuple[float, float, float]
+    view_points: list[tuple[float, float, float]] = Field(min_length=1)
+
+
+class Episode(BaseModel):
+    """One ObjectNav episode (field names follow Habitat's ObjectNav datasets)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    episode_id: str = Field(min_length=1)
+    scene_id: str = Field(min_length=1)
+    start_position: tuple[float, float, float]
+    start_rotation: tuple[float, float, float, float]
+    object_category: str = Field(min_length=1)
+    goals: list[Goal] = Field(min_length=1)
+    info: dict[str, float] = Field(default_factory=dict)
+
+    @property
+    def start_heading(self) -> float:
+        """Yaw (rad) of the start rotation, a quaternion about z."""
+        w, _, _, z = self.start_rotation
+        return 2.0 * math.atan2(z, w)
+
+
+def yaw_to_quaternion(yaw: float) -> tuple[float, float, float, float]:
+    """MuJoCo-order [w, x, y, z] quaternion of a rotation by yaw about z."""
+    return (math.cos(yaw / 2.0), 0.0, 0.0, math.sin(yaw / 2.0))
+
+
+def goals_key(scene_id: str, category: str) -> str:
+    """Key of a scene's goals of one category in `goals_by_category`."""
+    return f"{scene_id}_{category}"
+
+
+def _fail(path: Path, episode_id: str, field: str, msg: str) -> EpisodeFileError:
+    return EpisodeFileError(f"{path}: episode {episode_id!r}: field {field!r}: {msg}")
+
+
+def _check_consistency(path: Path, ep: Episode) -> None:
+    w, x, y, z = ep.start_rotation
+    if abs(x) > 1e-6 or abs(y) > 1e-6 or abs(w * w + z * z - 1.0) > 1e-3:
+        raise _fail(path, ep.episode_id, "start_rotation",
+                    f"{list(ep.start_rotation)} is not a unit rotation about z")
+    for i, goal in enumerate(ep.goals):
+        if goal.object_category != ep.object_category:
+            raise _fail(path, ep.episode_id, f"goals.{i}.object_category",
+                        f"{goal.object_category!r} differs from object_category "
+                        f"{ep.object_category!r}")
+    gd = ep.info.get("geodesic_distance")
+    if gd is not None and not (math.isfinite(gd) and gd >= 0.0):
+        raise _fail(path, ep.episode_id, "info.geodesic_distance", f"{gd} is not a distance")
+
+
+def _read_json(path: Path) -> Any:
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise EpisodeFileError(f"{path}: cannot read episode file: {exc.strerror}") from exc
+    try:
+        text = gzip.decompress(raw) if raw[:2] == b"\x1f\x8b" else raw
+        return json.loads(text)
+    except (OSError, EOFError, gzip.BadGzipFile) as exc:
+        raise EpisodeFileError(f"{path}: not a valid gzip file (truncated?): {exc}") from exc
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise EpisodeFileError(f"{path}: not valid JSON (truncated or corrupt?): {exc}") from exc
+
+
+def load_episodes(path: Path) -> list[Episode]:
+    """Read and validate an episode file; EpisodeFileError names the episode and field."""
+    path = Path(path)
+    doc = _read_json(path)
+    if not isinstance(doc, dict):
+        raise EpisodeFileError(f"{path}: top level must be an object with 'episodes'")
+    version = doc.get("schema_version")
+    if version != SCHEMA_VERSION:
+        raise EpisodeFileError(
+            f"{path}: field 'schema_version': {version!r}, expected {SCHEMA_VERSION}"
+        )
+    raw_eps = doc.get("episodes")
+    if not isinstance(raw_eps, list):
+        raise EpisodeFileError(f"{path}: field 'episodes' must be a list")
+    shared = doc.get("goals_by_category", {})
+    if not isinstance(shared, dict):
+        raise EpisodeFileError(f"{path}: field 'goals_by_category' must be an object")
+    episodes: list[Episode] = []
+    seen: set[str] = set()
+    for n, raw in enumerate(raw_eps):
+        eid = str(raw.get("episode_id", f"#{n}")) if isinstance(raw, dict) else f"#{n}"
+        if not isinstance(raw, dict):
+            raise _fail(path, eid, "episodes", "must be an object")
+        raw = dict(raw)
+        if "goals" not in raw:
+            key = goals_key(str(raw.get("scene_id")), str(raw.get("object_category")))
+            if key not in shared:
+                raise _fail(path, eid, "goals",
+                            f"no inline goals and no goals_by_category[{key!r}]")
+            raw["goals"] = shared[key]
+        try:
+            ep = Episode.model_validate(raw)
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            field = ".".join(str(p) for p in first["loc"])
+            raise _fail(path, eid, field, first["msg"]) from exc
+        if ep.episode_id in seen:
+            raise _fail(path, eid, "episode_id", "duplicate episode id")
+        seen.add(ep.episode_id)
+        _check_consistency(path, ep)
+        episodes.append(ep)
+    return episodes
+
+
+def _rounded(value: Any) -> Any:
+    if isinstance(value, float):
+        r = round(value, _DECIMALS)
+        return 0.0 if r == 0.0 else r
+    if isinstance(value, dict):
+        return {k: _rounded(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_rounded(v) for v in value]
+    return value
+
+
+def episodes_to_bytes(episodes: list[Episode], extra: dict[str, Any] | None = None) -> bytes:
+    """Deterministic gzipped JSON of the episodes (goals shared per scene and category)."""
+    shared: dict[str, list[dict]] = {}
+    rows = []
+    for ep in episodes:
+        key = goals_key(ep.scene_id, ep.object_category)
+        goals = [g.model_dump(mode="json") for g in ep.goals]
+        row = ep.model_dump(mode="json", exclude={"goals"})
+        if shared.setdefault(key, goals) != goals:
+            row["goals"] = goals  # differs from the shared set: keep it inline
+        rows.append(row)
+    doc: dict[str, Any] = {"schema_version": SCHEMA_VERSION, "goals_by_category": shared,
+                           "episodes": rows}
+    if extra:
+        doc.update(extra)
+    text = json.dumps(_rounded(doc), sort_keys=True, separators=(",", ":")).encode()
+    buf = io.BytesIO()
+    with gzip.GzipFile(filename="", mode="wb", fileobj=buf, mtime=0, compresslevel=9) as gz:
+        gz.write(text)
+    return buf.getvalue()
+
+
+def save_episodes(episodes: list[Episode], path: Path, extra: dict[str, Any] | None = None) -> None:
+    """Write episodes as deterministic gzipped JSON (sorted keys, mtime 0, rounded floats)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(episodes_to_bytes(episodes, extra))

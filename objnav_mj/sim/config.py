@@ -1,0 +1,83 @@
+"""Typed simulator configuration; defaults are DESIGN.md's Habitat ObjectNav constants."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from objnav_mj.types import TARGET_CATEGORIES
+
+
+class SimConfigError(ValueError):
+    """A simulator configuration file or value is invalid; the message names the key."""
+
+
+class SimConfig(BaseModel):
+    """Everything that changes what the simulator computes (sensor, agent, task rules)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    # sensors
+    width: int = Field(640, gt=0)
+    height: int = Field(480, gt=0)
+    hfov_deg: float = Field(79.0, gt=0.0, lt=180.0)
+    min_depth: float = Field(0.5, ge=0.0)
+    max_depth: float = Field(5.0, gt=0.0)
+    semantic: bool = True
+    # agent and actions
+    forward_step: float = Field(0.25, gt=0.0)
+    turn_angle_deg: float = Field(30.0, gt=0.0, lt=180.0)
+    agent_radius: float = Field(0.18, gt=0.0)
+    agent_height: float = Field(0.88, gt=0.0)
+    camera_height: float = Field(0.88, gt=0.0)
+    obstacle_min_height: float = Field(
+        0.15, ge=0.0, description="bottom of the obstacle band: thinner floor objects are passable"
+    )
+    collision_bisect_iters: int = Field(6, ge=0, le=20)
+    # task
+    max_steps: int = Field(500, gt=0)
+    success_distance: float = Field(0.1, gt=0.0)
+    view_point_radius: float = Field(1.0, gt=0.0)
+    view_point_spacing: float = Field(0.1, gt=0.0)
+    grid_cell_size: float = Field(0.05, gt=0.0, le=0.05)
+    goal_categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
+
+    @model_validator(mode="after")
+    def _check_ranges(self) -> SimConfig:
+        if self.max_depth <= self.min_depth:
+            raise ValueError(f"max_depth {self.max_depth} must exceed min_depth {self.min_depth}")
+        if self.obstacle_min_height >= self.agent_height:
+            raise ValueError("obstacle_min_height must be below agent_height")
+        return self
+
+    @property
+    def hfov(self) -> float:
+        """Horizontal field of view in radians."""
+        return math.radians(self.hfov_deg)
+
+    @property
+    def vfov(self) -> float:
+        """Vertical field of view (MuJoCo's fovy) implied by hfov and the aspect ratio."""
+        return 2.0 * math.atan(math.tan(self.hfov / 2.0) * self.height / self.width)
+
+    @property
+    def turn_angle(self) -> float:
+        """Turn per TURN_LEFT / TURN_RIGHT in radians."""
+        return math.radians(self.turn_angle_deg)
+
+    @classmethod
+    def from_yaml(cls, path: Path) -> SimConfig:
+        """Load from a YAML mapping, naming the file and the bad key on error."""
+        try:
+            raw = yaml.safe_load(Path(path).read_text()) or {}
+        except (OSError, yaml.YAMLError) as exc:
+            raise SimConfigError(f"{path}: cannot read sim config: {exc}") from exc
+        try:
+            return cls.model_validate(raw)
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            key = ".".join(str(p) for p in first["loc"])
+            raise SimConfigError(f"{path}: key {key!r}: {first['msg']}") from exc

@@ -1,0 +1,283 @@
+"""The ObjectNav gymnasium environment (Habitat ObjectNav rules on MuJoCo houses).
+
+Actions: STOP, MOVE_FORWARD (`forward_step` m), TURN_LEFT / TURN_RIGHT (`turn_angle_deg`).
+A blocked MOVE_FORWARD stops short of the obstacle (see collision.py); the episode terminates
+on STOP and is truncated after `max_steps` actions. Observations follow CONTRACTS.md; the info
+dict carries privileged ground truth for the runner and metrics, never for the agent.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from scipy.spatial import cKDTree
+
+from objnav_mj.episodes.schema import Episode
+from objnav_mj.paths import data_root
+from objnav_mj.scenes.metadata import SceneMetadata
+from objnav_mj.sim import metrics
+from objnav_mj.sim.collision import agent_collides, move_forward
+from objnav_mj.sim.config import SimConfig
+from objnav_mj.sim.grid import NavigableGrid
+from objnav_mj.sim.renderer import EgoRenderer
+from objnav_mj.sim.world import World
+from objnav_mj.types import Action, CameraIntrinsics, Observation
+
+log = logging.getLogger(__name__)
+
+
+def wrap_angle(a: float) -> float:
+    """Angle wrapped to [-pi, pi)."""
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class ObjectNavEnv(gym.Env):
+    """Egocentric ObjectNav on a MuJoCo scene; one episode per reset."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        config: SimConfig | None = None,
+        scenes_root: Path | None = None,
+        episodes: list[Episode] | None = None,
+        render_mode: str | None = "rgb_array",
+    ) -> None:
+        self.config = config or SimConfig()
+        self.scenes_root = Path(scenes_root) if scenes_root is not None else data_root() / "scenes"
+        self.episodes = list(episodes or [])
+        self.render_mode = render_mode
+        self.categories: list[str] = list(self.config.goal_categories)
+        c = self.config
+        self.action_space = spaces.Discrete(len(Action))
+        self.observation_space = spaces.Dict({
+            "rgb": spaces.Box(0, 255, (c.height, c.width, 3), np.uint8),
+            "depth": spaces.Box(0.0, c.max_depth, (c.height, c.width), np.float32),
+            "semantic": spaces.Box(-1, np.iinfo(np.int32).max, (c.height, c.width), np.int32),
+            "gps": spaces.Box(-np.inf, np.inf, (2,), np.float32),
+            "compass": spaces.Box(-math.pi, math.pi, (1,), np.float32),
+            "objectgoal": spaces.Discrete(len(self.categories)),
+        })
+        self.intrinsics = CameraIntrinsics(c.width, c.height, c.hfov, c.min_depth, c.max_depth)
+        self._renderer: EgoRenderer | None = None
+        self._world: World | None = None
+        self._scene_path: Path | None = None
+        self.episode: Episode | None = None
+        self._last_obs: dict[str, Any] | None = None
+        self._reset_state()
+
+    # ---- scene and episode ------------------------------------------------------------------
+
+    def _reset_state(self) -> None:
+        self.position = np.zeros(2)
+        self.heading = 0.0
+        self.start_position = np.zeros(2)
+        self.start_heading = 0.0
+        self.num_steps = 0
+        self.num_collisions = 0
+        self.path_length = 0.0
+        self.stop_called = False
+        self.done = False
+        self.collided = False
+        self._goal_tree: cKDTree | None = None
+        self._goal_field: np.ndarray | None = None
+        self._d0 = 0.0
+
+    def load_scene(self, scene_path: Path) -> World:
+        """Make `scene_path` current (no-op when it already is); reuses the GL context."""
+        scene_path = Path(scene_path)
+        if self._world is None or self._scene_path != scene_path.resolve():
+            self._world = World(scene_path, self.config)
+            self._scene_path = scene_path.resolve()
+            if self._renderer is None:
+                c = self.config
+                self._renderer = EgoRenderer(c.width, c.height, c.min_depth, c.max_depth)
+            self._renderer.set_scene(self._world.scene)
+        return self._world
+
+    @property
+    def world(self) -> World:
+        """The current scene with its grid and geodesic caches."""
+        if self._world is None:
+            raise RuntimeError("no scene loaded: call reset(options={'episode': ...}) first")
+        return self._world
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, Any], dict[str, Any]]:
+        """Start an episode: options['episode'] (an Episode), else one drawn from `episodes`."""
+        super().reset(seed=seed)
+        episode = (options or {}).get("episode")
+        if episode is None:
+            if not self.episodes:
+                raise ValueError("reset needs options={'episode': Episode} or env episodes")
+            episode = self.episodes[int(self.np_random.integers(len(self.episodes)))]
+        if episode.object_category not in self.categories:
+            raise ValueError(
+                f"episode {episode.episode_id!r}: object_category {episode.object_category!r} "
+                f"is not in goal_categories {self.categories}"
+            )
+        world = self.load_scene(self.scenes_root / episode.scene_id)
+        self._reset_state()
+        self.episode = episode
+        self.position = np.array(episode.start_position[:2], dtype=np.float64)
+        self.heading = wrap_angle(episode.start_heading)
+        self.start_position = self.position.copy()
+        self.start_heading = self.heading
+        vps = np.concatenate([np.asarray(g.view_points, dtype=np.float64)[:, :2]
+                              for g in episode.goals])
+        self._goal_tree = cKDTree(vps)
+        key = ("episode", episode.scene_id, episode.object_category,
+               tuple(g.instance_id for g in episode.goals), len(vps))
+        self._goal_field = world.field_to_points(key, vps)
+        self._d0 = float(episode.info.get("geodesic_distance", self._distance_to_goal()))
+        if agent_collides(world.scene, *self.position, self.heading):
+            log.warning("episode %s: start pose collides with the scene", episode.episode_id)
+        obs = self._observe()
+        return obs, self._info(obs)
+
+    # ---- stepping ---------------------------------------------------------------------------
+
+    def step(self, action: int) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
+        """Apply one discrete action; reward is 0 (benchmarks read metrics, not rewards)."""
+        if self.episode is None or self.done:
+            raise RuntimeError("step called on a finished or unstarted episode; call reset")
+        action = Action(int(action))
+        c = self.config
+        self.collided = False
+        if action == Action.STOP:
+            self.stop_called = True
+        elif action == Action.MOVE_FORWARD:
+            x, y, self.collided = move_forward(self.world.scene, *self.position, self.heading,
+                                               c.forward_step, c.collision_bisect_iters)
+            new = np.array([x, y])
+            self.path_length += float(np.linalg.norm(new - self.position))
+            self.position = new
+            self.num_collisions += int(self.collided)
+        elif action == Action.TURN_LEFT:
+            self.heading = wrap_angle(self.heading + c.turn_angle)
+        else:
+            self.heading = wrap_angle(self.heading - c.turn_angle)
+        self.num_steps += 1
+        terminated = self.stop_called
+        truncated = not terminated and self.num_steps >= c.max_steps
+        self.done = terminated or truncated
+        obs = self._last_obs if action == Action.STOP and self._last_obs else self._observe()
+        return obs, 0.0, terminated, truncated, self._info(obs)
+
+    def _observe(self) -> dict[str, Any]:
+        scene = self.world.scene
+        scene.set_agent_pose(*self.position, self.heading)
+        rgb, depth, semantic = self._renderer.render(self.config.semantic)
+        if semantic is None:
+            semantic = np.full(depth.shape, -1, dtype=np.int32)
+        rel = self.position - self.start_position
+        cs, sn = math.cos(self.start_heading), math.sin(self.start_heading)
+        gps = np.array([cs * rel[0] + sn * rel[1], -sn * rel[0] + cs * rel[1]], np.float32)
+        compass = np.array([wrap_angle(self.heading - self.start_heading)], np.float32)
+        obs = {"rgb": rgb, "depth": depth, "semantic": semantic, "gps": gps, "compass": compass,
+               "objectgoal": self.categories.index(self.episode.object_category)}
+        self._last_obs = obs
+        return obs
+
+    def _distance_to_goal(self) -> float:
+        return self.world.geodesic(self._goal_field, self.position)
+
+    def _distance_to_view_point(self) -> float:
+        d, _ = self._goal_tree.query(self.position)
+        return float(d)
+
+    def _info(self, obs: dict[str, Any]) -> dict[str, Any]:
+        scene = self.world.scene
+        sem = obs["semantic"]
+        ids = sem[sem >= 0]
+        visible: dict[str, int] = {}
+        if ids.size:
+            counts = np.bincount(ids)
+            for iid in np.nonzero(counts)[0]:
+                cat = scene.instance_category.get(int(iid))
+                if cat is not None:
+                    visible[cat] = visible.get(cat, 0) + int(counts[iid])
+        return {
+            "position": (float(self.position[0]), float(self.position[1]),
+                         float(scene.metadata.floor_z)),
+            "heading": float(self.heading),
+            "collided": bool(self.collided),
+            "distance_to_goal": self._distance_to_goal(),
+            "target_pixels": int(visible.get(self.episode.object_category, 0)),
+            "visible_pixels": visible,
+            "num_steps": int(self.num_steps),
+            "episode_id": self.episode.episode_id,
+        }
+
+    # ---- metrics and privileged helpers -----------------------------------------------------
+
+    def is_success_pose(self) -> bool:
+        """Whether STOP here would succeed (privileged: for the oracle and failure tags)."""
+        return self._distance_to_view_point() <= self.config.success_distance
+
+    def episode_metrics(self) -> dict[str, Any]:
+        """Success, SPL, SoftSPL, DistanceToGoal and bookkeeping of the current episode."""
+        d_end = self._distance_to_goal()
+        success = metrics.is_success(self.stop_called, self._distance_to_view_point(),
+                                     self.config.success_distance)
+        return {
+            "success": float(success),
+            "spl": metrics.spl(success, self._d0, self.path_length),
+            "soft_spl": metrics.soft_spl(self._d0, d_end, self.path_length),
+            "distance_to_goal": d_end,
+            "geodesic_distance": self._d0,
+            "path_length": self.path_length,
+            "num_steps": self.num_steps,
+            "stop_called": self.stop_called,
+            "num_collisions": self.num_collisions,
+        }
+
+    def agent_observation(self, obs: dict[str, Any]) -> Observation:
+        """The agent's view of an observation dict (no privileged data)."""
+        return Observation(
+            rgb=obs["rgb"], depth=obs["depth"], semantic=obs["semantic"],
+            gps=np.asarray(obs["gps"], dtype=np.float32), compass=float(obs["compass"][0]),
+            objectgoal=self.categories[int(obs["objectgoal"])], intrinsics=self.intrinsics,
+            camera_height=self.config.camera_height,
+            semantic_categories=dict(self.world.scene.instance_category),
+        )
+
+    def nearest_object(self, position_xyz: tuple[float, ...]) -> tuple[int, str, float]:
+        """(instance_id, category, distance to its footprint) of the nearest object."""
+        return self.world.nearest_object(np.asarray(position_xyz, dtype=np.float64))
+
+    def geodesic_to_category(self, position_xyz: tuple[float, ...], category: str) -> float:
+        """Geodesic metres from a position to the nearest view point of any instance."""
+        return self.world.geodesic(self.world.category_field(category),
+                                   np.asarray(position_xyz, dtype=np.float64)[:2])
+
+    @property
+    def scene_metadata(self) -> SceneMetadata:
+        """Metadata of the current scene (sidecar, or derived from the MJCF)."""
+        return self.world.scene.metadata
+
+    @property
+    def navigable_grid(self) -> NavigableGrid:
+        """The current scene's navigable grid (world <-> cell conversion)."""
+        return self.world.grid
+
+    def render(self) -> np.ndarray | None:
+        """The last RGB frame (render_mode 'rgb_array')."""
+        if self.render_mode != "rgb_array" or self._last_obs is None:
+            return None
+        return self._last_obs["rgb"]
+
+    def close(self) -> None:
+        """Free the renderer's scene resources."""
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        self._world = None
+        self._scene_path = None

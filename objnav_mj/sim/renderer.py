@@ -1,0 +1,123 @@
+"""Fast offscreen egocentric renderer: RGB + depth in one read, segmentation in a second pass.
+
+One GL context per process (created on first use, reused across scenes); each scene gets its
+own `MjrContext` (textures, meshes) on that context, freed when the scene changes. Shadows,
+reflections, skybox and multisampling are off. Depth is linearised from the depth buffer to
+metres along the optical axis (z-depth, like Habitat) and zeroed outside [min_depth,
+max_depth]. Segmentation colours (mjRND_IDCOLOR) index the visual scene's geoms, which map
+to MuJoCo geom ids and from there to instance ids (-1 for structure and background).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from objnav_mj.gl import make_gl_context
+from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
+
+_GL_CONTEXT: object | None = None
+
+
+def gl_context(width: int, height: int) -> object:
+    """The process-wide GL context (made current)."""
+    global _GL_CONTEXT
+    if _GL_CONTEXT is None:
+        _GL_CONTEXT = make_gl_context(width, height)
+    return _GL_CONTEXT
+
+
+class EgoRenderer:
+    """Renders the agent camera of the current scene into numpy arrays."""
+
+    def __init__(self, width: int, height: int, min_depth: float, max_depth: float) -> None:
+        self.width, self.height = width, height
+        self.min_depth, self.max_depth = min_depth, max_depth
+        gl_context(width, height)
+        self._scene: SimScene | None = None
+        self._ctx: mujoco.MjrContext | None = None
+        self._vscn: mujoco.MjvScene | None = None
+        self._opt = mujoco.MjvOption()
+        self._opt.geomgroup[AGENT_GEOM_GROUP] = 0
+        self._pert = mujoco.MjvPerturb()
+        self._cam = mujoco.MjvCamera()
+        self._cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._rect = mujoco.MjrRect(0, 0, width, height)
+        self._rgb = np.empty((height, width, 3), dtype=np.uint8)
+        self._seg = np.empty((height, width, 3), dtype=np.uint8)
+        self._depth = np.empty((height, width), dtype=np.float32)
+        self._segid_to_instance = np.full(1, -1, dtype=np.int32)
+        self._near = self._far = 0.0
+
+    def set_scene(self, scene: SimScene) -> None:
+        """Upload a new scene's assets (the GL context stays)."""
+        if scene is self._scene:
+            return
+        gl_context(self.width, self.height)
+        if self._ctx is not None:
+            self._ctx.free()
+        model = scene.model
+        self._ctx = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._ctx)
+        self._vscn = mujoco.MjvScene(model, maxgeom=max(1000, 2 * model.ngeom + 100))
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                     mujoco.mjtRndFlag.mjRND_SKYBOX, mujoco.mjtRndFlag.mjRND_FOG,
+                     mujoco.mjtRndFlag.mjRND_HAZE):
+            self._vscn.flags[flag] = 0
+        self._cam.fixedcamid = scene.agent_camera
+        extent = model.stat.extent
+        self._near = float(model.vis.map.znear * extent)
+        self._far = float(model.vis.map.zfar * extent)
+        self._scene = scene
+        self._segid_to_instance = np.full(1, -1, dtype=np.int32)
+
+    def _update_segment_table(self) -> None:
+        """Map visual-scene geom index + 1 (the IDCOLOR value) to instance id."""
+        vscn, scene = self._vscn, self._scene
+        n = vscn.ngeom
+        if len(self._segid_to_instance) == n + 1:
+            return
+        table = np.full(n + 1, -1, dtype=np.int32)
+        geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
+        for i in range(n):
+            vg = vscn.geoms[i]
+            if vg.objtype == geom_type and 0 <= vg.objid < len(scene.geom_instance):
+                table[vg.segid + 1] = scene.geom_instance[vg.objid]
+        self._segid_to_instance = table
+
+    def render(self, semantic: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """(rgb uint8 HxWx3, depth float32 HxW metres, semantic int32 HxW or None)."""
+        if self._scene is None:
+            raise RuntimeError("EgoRenderer.render called before set_scene")
+        scene, vscn, ctx = self._scene, self._vscn, self._ctx
+        mujoco.mjv_updateScene(scene.model, scene.data, self._opt, self._pert, self._cam,
+                               mujoco.mjtCatBit.mjCAT_ALL, vscn)
+        vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+        vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+        mujoco.mjr_render(self._rect, vscn, ctx)
+        mujoco.mjr_readPixels(self._rgb, self._depth, self._rect, ctx)
+        rgb = self._rgb[::-1].copy()
+        zbuf = self._depth[::-1]
+        near, far = self._near, self._far
+        depth = (near / (1.0 - zbuf * (1.0 - near / far))).astype(np.float32)
+        depth[(depth < self.min_depth) | (depth > self.max_depth)] = 0.0
+        if not semantic:
+            return rgb, depth, None
+        vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+        vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+        mujoco.mjr_render(self._rect, vscn, ctx)
+        mujoco.mjr_readPixels(self._seg, None, self._rect, ctx)
+        vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+        vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+        self._update_segment_table()
+        seg = self._seg[::-1].astype(np.int32)
+        segid = seg[..., 0] | (seg[..., 1] << 8) | (seg[..., 2] << 16)
+        np.clip(segid, 0, len(self._segid_to_instance) - 1, out=segid)
+        return rgb, depth, self._segid_to_instance[segid]
+
+    def close(self) -> None:
+        """Free the scene's GPU resources (the process GL context stays)."""
+        if self._ctx is not None:
+            self._ctx.free()
+            self._ctx = None
+        self._scene = None

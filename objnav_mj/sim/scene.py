@@ -1,0 +1,214 @@
+"""Load a scene MJCF for simulation: add the agent body and camera, index object instances.
+
+The scene file itself is never modified. The agent is a free body holding a cylinder that
+spans the obstacle band (`obstacle_min_height` .. `agent_height`) and the egocentric camera;
+its geom sits in geom group 5, which the renderer hides, so the agent never sees itself.
+Geoms named `floor_*` / `ceiling_*` get contype = conaffinity = 0 in the compiled copy (the
+floor would otherwise touch the agent at every pose).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from objnav_mj.gl import select_gl_backend
+
+select_gl_backend()
+
+import mujoco  # noqa: E402  (MUJOCO_GL must be set before the import)
+
+from objnav_mj.scenes.metadata import (  # noqa: E402
+    OBJECT_GEOM_RE,
+    SceneFileError,
+    SceneMetadata,
+    SceneObject,
+    load_metadata,
+    metadata_path_for,
+)
+from objnav_mj.sim.config import SimConfig  # noqa: E402
+from objnav_mj.types import TARGET_CATEGORIES  # noqa: E402
+
+log = logging.getLogger(__name__)
+
+AGENT_BODY = "objnav_agent"
+AGENT_GEOM = "objnav_agent_cylinder"
+AGENT_CAMERA = "objnav_agent_camera"
+AGENT_GEOM_GROUP = 5
+NON_COLLIDING_PREFIXES = ("floor_", "ceiling_")
+
+KNOWN_CATEGORIES: tuple[str, ...] = TARGET_CATEGORIES + (
+    "table", "dining_table", "coffee_table", "cabinet", "counter", "sink", "bathtub", "shower",
+    "refrigerator", "fridge", "stove", "oven", "wardrobe", "desk", "shelf", "bookshelf",
+    "nightstand", "lamp", "rug", "armchair", "dresser", "tv_stand", "washing_machine",
+    "mirror", "painting", "picture", "towel", "microwave", "bench", "stool", "door",
+)
+"""Categories recognised in geom names when a scene has no metadata sidecar (longest wins)."""
+
+
+def category_from_name(rest: str, known: set[str]) -> str:
+    """Category part of `obj<id>_<rest>`: longest known prefix, else the first `_` token."""
+    for cat in sorted(known, key=len, reverse=True):
+        if rest == cat or rest.startswith(cat + "_"):
+            return cat
+    return rest.split("_")[0]
+
+
+@dataclass
+class SimScene:
+    """A compiled scene plus the agent, and the geom -> instance -> category tables."""
+
+    xml_path: Path
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    metadata: SceneMetadata
+    geom_instance: np.ndarray  # int32 per geom id: instance id or -1
+    instance_category: dict[int, str]
+    instance_geoms: dict[int, list[int]] = field(default_factory=dict)
+    agent_body: int = -1
+    agent_geom: int = -1
+    agent_camera: int = -1
+    agent_qpos_adr: int = 0
+    structural_geoms: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int32))
+
+    def set_agent_pose(self, x: float, y: float, heading: float) -> None:
+        """Place the agent (floor at z = metadata.floor_z) and update geom/camera poses."""
+        adr = self.agent_qpos_adr
+        half = heading / 2.0
+        self.data.qpos[adr : adr + 7] = (
+            x, y, self.metadata.floor_z, math.cos(half), 0.0, 0.0, math.sin(half)
+        )
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+
+    def categories_present(self) -> list[str]:
+        """Sorted categories with at least one instance in the scene."""
+        return sorted(set(self.instance_category.values()))
+
+
+def _add_agent(spec: mujoco.MjSpec, config: SimConfig) -> None:
+    body = spec.worldbody.add_body(name=AGENT_BODY)
+    body.add_freejoint()
+    lo, hi = config.obstacle_min_height, config.agent_height
+    body.add_geom(
+        name=AGENT_GEOM,
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[config.agent_radius, (hi - lo) / 2.0, 0.0],
+        pos=[0.0, 0.0, (hi + lo) / 2.0],
+        contype=1,
+        conaffinity=1,
+        group=AGENT_GEOM_GROUP,
+        rgba=[0.9, 0.2, 0.2, 1.0],
+        mass=1.0,
+    )
+    # camera looks along its -z axis with +y up: x_cam = -y_body (right), y_cam = +z_body,
+    # so it looks along the body's +x (the heading); this is that rotation as a quaternion.
+    cam = body.add_camera(name=AGENT_CAMERA, pos=[0.0, 0.0, config.camera_height],
+                          quat=[0.5, 0.5, -0.5, -0.5])
+    cam.fovy = math.degrees(config.vfov)
+
+
+def _derived_metadata(model: mujoco.MjModel, data: mujoco.MjData, objects: dict[int, str],
+                      instance_geoms: dict[int, list[int]]) -> SceneMetadata:
+    """Metadata for a bring-your-own scene without a sidecar: bounds from the floor geoms."""
+    from objnav_mj.sim.footprint import geom_world_corners
+
+    obj_geom = mujoco.mjtObj.mjOBJ_GEOM
+    names = [mujoco.mj_id2name(model, obj_geom, g) or "" for g in range(model.ngeom)]
+    floor_ids = [g for g in range(model.ngeom) if names[g].startswith("floor_")]
+    ids = floor_ids or [g for g in range(model.ngeom)
+                        if model.geom_type[g] != mujoco.mjtGeom.mjGEOM_PLANE]
+    pts = np.concatenate([geom_world_corners(model, data, g) for g in ids])
+    floor_z = float(pts[:, 2].max()) if floor_ids else 0.0
+    objs = []
+    for iid in sorted(objects):
+        corners = np.concatenate([geom_world_corners(model, data, g) for g in instance_geoms[iid]])
+        lo, hi = corners.min(axis=0), corners.max(axis=0)
+        objs.append(SceneObject(
+            instance_id=iid, category=objects[iid], room_id=-1,
+            position=tuple(float(v) for v in (lo + hi) / 2.0), yaw=0.0,
+            aabb_min=tuple(float(v) for v in lo), aabb_max=tuple(float(v) for v in hi),
+        ))
+    return SceneMetadata(
+        floor_z=floor_z,
+        bounds_min=(float(pts[:, 0].min()), float(pts[:, 1].min())),
+        bounds_max=(float(pts[:, 0].max()), float(pts[:, 1].max())),
+        rooms=[], objects=objs,
+    )
+
+
+def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
+    """Compile `xml_path` with the agent added; SceneFileError names the file on failure."""
+    xml_path = Path(xml_path)
+    if not xml_path.is_file():
+        raise SceneFileError(f"{xml_path}: scene file not found")
+    meta_path = metadata_path_for(xml_path)
+    metadata = load_metadata(meta_path) if meta_path.is_file() else None
+    try:
+        spec = mujoco.MjSpec.from_file(str(xml_path))
+        _add_agent(spec, config)
+        model = spec.compile()
+    except Exception as exc:  # mujoco raises ValueError with its own parser message
+        raise SceneFileError(f"{xml_path}: cannot compile MJCF: {exc}") from exc
+    data = mujoco.MjData(model)
+    known = set(KNOWN_CATEGORIES)
+    if metadata is not None:
+        known |= {o.category for o in metadata.objects}
+    geom_instance = np.full(model.ngeom, -1, dtype=np.int32)
+    instance_category: dict[int, str] = {}
+    instance_geoms: dict[int, list[int]] = {}
+    structural = []
+    for g in range(model.ngeom):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        if name.startswith(NON_COLLIDING_PREFIXES):
+            model.geom_contype[g] = 0
+            model.geom_conaffinity[g] = 0
+        if name.startswith(("floor_", "wall_", "ceiling_", "door_")):
+            structural.append(g)
+        m = OBJECT_GEOM_RE.match(name)
+        if m is None:
+            continue
+        iid = int(m.group("id"))
+        cat = category_from_name(m.group("rest"), known)
+        if instance_category.setdefault(iid, cat) != cat:
+            raise SceneFileError(
+                f"{xml_path}: geom {name!r}: instance {iid} already has category "
+                f"{instance_category[iid]!r}"
+            )
+        geom_instance[g] = iid
+        instance_geoms.setdefault(iid, []).append(g)
+    mujoco.mj_kinematics(model, data)
+    if metadata is None:
+        metadata = _derived_metadata(model, data, instance_category, instance_geoms)
+    else:
+        by_id = metadata.object_by_id()
+        for iid, cat in instance_category.items():
+            if iid in by_id and by_id[iid].category != cat:
+                raise SceneFileError(
+                    f"{meta_path}: object {iid}: category {by_id[iid].category!r} but its "
+                    f"geoms say {cat!r}"
+                )
+    # rendering for speed on CPUs: no shadows, no multisampling, a near plane of 5 cm
+    model.vis.quality.shadowsize = 0
+    model.vis.quality.offsamples = 0
+    model.light_castshadow[:] = 0
+    model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), config.width)
+    model.vis.global_.offheight = max(int(model.vis.global_.offheight), config.height)
+    model.vis.map.znear = 0.05 / max(model.stat.extent, 1e-6)
+    model.vis.map.zfar = 50.0 / max(model.stat.extent, 1e-6)
+    agent_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, AGENT_BODY)
+    scene = SimScene(
+        xml_path=xml_path, model=model, data=data, metadata=metadata,
+        geom_instance=geom_instance, instance_category=instance_category,
+        instance_geoms=instance_geoms, agent_body=agent_body,
+        agent_geom=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, AGENT_GEOM),
+        agent_camera=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, AGENT_CAMERA),
+        agent_qpos_adr=int(model.jnt_qposadr[model.body_jntadr[agent_body]]),
+        structural_geoms=np.array(structural, dtype=np.int32),
+    )
+    log.debug("loaded %s: %d geoms, %d instances", xml_path, model.ngeom, len(instance_category))
+    return scene
