@@ -64,6 +64,7 @@ class VLMReply:
     completion_tokens: int = 0
     backend: str = ""
     model: str = ""
+    attempts: int = 1  # calls made, retries included
 
 
 class VLMError(RuntimeError):

@@ -1,0 +1,105 @@
+"""The paper's four prompt listings (No / Basic / Intermediate / Full CoT) plus dynamic parts.
+
+Templates are data files next to this module, copied from the paper's appendix listings with two
+markers added: `[IMAGES]` where the listing talks about the images (so the map sentence can be
+left out when no map is sent) and `[ACTION_HISTORY]` for the last 10 actions (paper Section 4).
+`[TARGET_OBJECT]` is the paper's own placeholder.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from functools import cache, lru_cache
+from importlib import resources
+from typing import Any, Literal
+
+import yaml
+
+PromptLevel = Literal["none", "basic", "intermediate", "full"]
+PROMPT_LEVELS: tuple[str, ...] = ("none", "basic", "intermediate", "full")
+TEMPLATE_FILES: dict[str, str] = {
+    "none": "no_cot.txt",
+    "basic": "basic_cot.txt",
+    "intermediate": "intermediate_cot.txt",
+    "full": "full_cot.txt",
+}
+
+
+def _read(name: str) -> str:
+    return resources.files(__name__).joinpath(name).read_text(encoding="utf-8")
+
+
+@cache
+def template(level: str) -> str:
+    """Raw template text of a prompt level (markers not yet filled)."""
+    if level not in TEMPLATE_FILES:
+        raise ValueError(f"prompt level {level!r} unknown; choose from {list(PROMPT_LEVELS)}")
+    return _read(TEMPLATE_FILES[level])
+
+
+@lru_cache(maxsize=1)
+def dynamic_parts() -> dict[str, Any]:
+    """The sentences that change per call (dynamic.yaml)."""
+    return yaml.safe_load(_read("dynamic.yaml"))
+
+
+def target_name(target: str) -> str:
+    """How a category is named in the prompt (tv_monitor -> TV, others: underscores -> spaces)."""
+    names = dynamic_parts()["target_names"]
+    return names.get(target, target.replace("_", " "))
+
+
+def action_phrase(action: str) -> str:
+    """An action name from the agent (MOVE_FORWARD, turn_left, F, ...) in prompt words."""
+    key = str(action).strip().upper().replace(" ", "_")
+    names = dynamic_parts()["action_names"]
+    if key in names:
+        return names[key]
+    return str(action).strip().lower().replace("_", " ")
+
+
+def history_sentence(action_history: list[str]) -> str:
+    """The action-history block: the last 10 actions and the keep-moving instruction."""
+    parts = dynamic_parts()["history"]
+    recent = list(action_history)[-int(parts["max_actions"]) :]
+    if not recent:
+        return parts["empty"]
+    return parts["text"].format(n=len(recent), actions=", ".join(action_phrase(a) for a in recent))
+
+
+def images_sentence(level: str, with_map: bool) -> str:
+    """The listing's sentence about the images, plus the map legend when the map is sent."""
+    block = dynamic_parts()["images"][level]
+    if not with_map:
+        return block["without_map"]
+    return block["with_map"] + "\n" + dynamic_parts()["map_legend"]
+
+
+def build_prompt(
+    level: str,
+    target: str,
+    action_history: list[str] | None,
+    with_map: bool,
+) -> str:
+    """Fill a template: target name, image/map sentence, and the history (None = not sent)."""
+    text = template(level)
+    history = "" if action_history is None else history_sentence(action_history)
+    lines: list[str] = []
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped == "[IMAGES]":
+            lines.extend(s for s in images_sentence(level, with_map).splitlines() if s)
+        elif stripped == "[ACTION_HISTORY]":
+            if history:
+                lines.append(history)
+        else:
+            lines.append(line)
+    out = "\n".join(lines).replace("[TARGET_OBJECT]", target_name(target))
+    out = re.sub(r"\n{3,}", "\n\n", out)
+    return out.strip() + "\n"
+
+
+def prompt_sha256(prompt: str) -> str:
+    """Hash recorded with every exchange (and used by replay to find the answer)."""
+    return hashlib.sha256(prompt.encode("utf-8")).hexdigest()
