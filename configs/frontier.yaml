@@ -1,0 +1,3 @@
+# Baseline: nearest-frontier exploration, no value map, no VLM.
+agent:
+  variant: frontier

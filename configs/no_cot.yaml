@@ -1,0 +1,7 @@
+# Table 2 "Without Chain-of-Thought": the No-CoT prompt (scores only), as the paper's numbers
+# for this row equal its No-CoT row in Table 3. Same settings as prompt_none.yaml.
+agent:
+  variant: full
+  prompt_level: none
+  use_action_history: true
+  use_map_image: true

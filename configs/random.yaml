@@ -1,0 +1,3 @@
+# Baseline: random walk with collision avoidance.
+agent:
+  variant: random

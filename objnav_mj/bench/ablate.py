@@ -1,0 +1,133 @@
+"""`objnav-bench ablate`: a preset of run configurations, each run into its own subdirectory.
+
+A preset (configs/presets/<name>.yaml) names the runs (each a RunConfig YAML in configs/) and
+the comparison tables to build from them, as the paper's Tables 2 and 3. Every run is an
+ordinary resumable `run`, so rerunning an interrupted ablation only finishes what is missing.
+All configurations are resolved and checked before the first episode starts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from objnav_mj.bench.config import ConfigError, RunConfig, build_run_config, load_yaml_mapping
+
+
+class PresetTable(BaseModel):
+    """One comparison table: run name -> row label, in order."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    caption: str = ""
+    rows: dict[str, str]
+
+
+class Preset(BaseModel):
+    """Runs (name -> config file, relative to configs/ or the preset's folder) and tables."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    description: str = ""
+    runs: dict[str, str]
+    tables: dict[str, PresetTable] = Field(default_factory=dict)
+    source: Path | None = None
+
+
+def _config_path(name: str, preset_file: Path) -> Path:
+    from objnav_mj.paths import configs_dir
+
+    for base in (preset_file.parent, preset_file.parent.parent, configs_dir()):
+        cand = base / name
+        if cand.exists():
+            return cand
+    raise ConfigError(f"{preset_file}: run config {name!r} not found next to it or in configs/")
+
+
+def load_preset(name_or_path: str) -> Preset:
+    """A preset by name (configs/presets/<name>.yaml) or path, with every reference checked."""
+    from objnav_mj.paths import configs_dir
+
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = configs_dir() / "presets" / f"{name_or_path}.yaml"
+        if not path.exists():
+            known = sorted(p.stem for p in (configs_dir() / "presets").glob("*.yaml"))
+            raise ConfigError(f"unknown preset {name_or_path!r} (known: {', '.join(known)})")
+    raw = load_yaml_mapping(path)
+    try:
+        preset = Preset.model_validate(raw)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        key = ".".join(str(p) for p in first["loc"])
+        raise ConfigError(f"{path}: key {key!r}: {first['msg']}") from None
+    for table_name, table in preset.tables.items():
+        for run in table.rows:
+            if run not in preset.runs:
+                raise ConfigError(f"{path}: table {table_name!r} uses unknown run {run!r}")
+    preset.source = path
+    return preset
+
+
+def resolve_runs(
+    preset: Preset,
+    flags: dict[str, Any],
+    overrides: Sequence[str],
+    only: Sequence[str] | None = None,
+) -> dict[str, RunConfig]:
+    """Run name -> resolved RunConfig (config file < flags < overrides), name set."""
+    assert preset.source is not None
+    names = list(preset.runs)
+    if only:
+        unknown = [n for n in only if n not in preset.runs]
+        if unknown:
+            raise ConfigError(f"--only: unknown run {unknown[0]!r} (preset has {', '.join(names)})")
+        names = [n for n in names if n in only]
+    out: dict[str, RunConfig] = {}
+    for name in names:
+        file = _config_path(preset.runs[name], preset.source)
+        cfg = build_run_config(file, flags, overrides)
+        out[name] = cfg.model_copy(update={"name": name})
+    return out
+
+
+def run_preset(
+    preset: Preset,
+    out_dir: Path,
+    flags: dict[str, Any],
+    overrides: Sequence[str] = (),
+    only: Sequence[str] | None = None,
+    progress: bool = True,
+) -> Path:
+    """Run (or resume) every configuration, then write the preset's tables; returns summary.md."""
+    from objnav_mj.bench.episode import resolve_data_paths
+    from objnav_mj.bench.records import read_records
+    from objnav_mj.bench.report import RunResult, compare_table, write_tables
+    from objnav_mj.bench.rundir import CONFIG_FILE, check_compatible
+    from objnav_mj.bench.runner import preflight, run_benchmark
+
+    configs = resolve_runs(preset, flags, overrides, only)
+    for name, cfg in configs.items():  # everything checked before any episode runs
+        preflight(cfg)
+        sub = Path(out_dir) / name
+        if (sub / CONFIG_FILE).exists():
+            check_compatible(sub, cfg, resolve_data_paths(cfg)[0])
+    for name, cfg in configs.items():
+        run_benchmark(cfg, Path(out_dir) / name, progress=progress)
+    results = {name: RunResult(name, read_records(Path(out_dir) / name)) for name in configs}
+    tables = {}
+    for table_name, table in preset.tables.items():
+        rows = [
+            RunResult(label, results[run].records)
+            for run, label in table.rows.items()
+            if run in results
+        ]
+        if rows:
+            tables[table_name] = compare_table(rows)
+    if not tables:
+        tables["runs"] = compare_table(list(results.values()))
+    md = write_tables(tables, Path(out_dir), f"ablation preset {preset.source.stem}", bold=True)
+    return md

@@ -1,0 +1,282 @@
+"""`objnav-bench run | report | compare | ablate` (registered lazily in objnav_mj/cli.py).
+
+Module-level imports stay light (click, stdlib): the simulator, the agent and pandas load only
+inside the command that needs them. Input errors end in a one-line `error: ...` on stderr and
+exit code 2, before anything is written.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, NoReturn
+
+import click
+
+AGENTS = ("full", "frontier", "random", "oracle")
+VLMS = ("prior", "uniform", "openai", "hf", "replay")
+EXIT_USAGE = 2
+
+
+def _fail(message: str, code: int = EXIT_USAGE) -> NoReturn:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(code)
+
+
+def _input_errors() -> tuple[type[BaseException], ...]:
+    """Exception types that mean bad input (exit 2), imported lazily."""
+    from objnav_mj.bench.config import ConfigError
+    from objnav_mj.bench.records import RecordsError
+    from objnav_mj.bench.rundir import RunDirError
+    from objnav_mj.scenes.metadata import SceneFileError
+    from objnav_mj.vlm.base import VLMError
+
+    errors: list[type[BaseException]] = [
+        ConfigError,
+        RunDirError,
+        RecordsError,
+        VLMError,
+        SceneFileError,
+    ]
+    try:
+        from objnav_mj.episodes.schema import EpisodeFileError
+
+        errors.append(EpisodeFileError)
+    except ImportError:
+        pass
+    return tuple(errors)
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+def _run_flags(
+    split: str | None,
+    agent: str | None,
+    vlm: str | None,
+    vlm_base_url: str | None,
+    vlm_model: str | None,
+    workers: int | None,
+    max_episodes: int | None,
+    seed: int | None,
+    executor: str | None,
+    address: str | None,
+) -> dict[str, Any]:
+    """Command-line flags as dotted RunConfig keys (None = not given)."""
+    if agent is not None and agent not in AGENTS:
+        _fail(f"unknown agent {agent!r} (choose from {', '.join(AGENTS)})")
+    if vlm is not None and vlm not in VLMS:
+        _fail(f"unknown VLM backend {vlm!r} (choose from {', '.join(VLMS)})")
+    if executor is not None and executor not in ("process", "ray"):
+        _fail(f"unknown executor {executor!r} (choose from process, ray)")
+    flags: dict[str, Any] = {
+        "split": split,
+        "vlm.backend": vlm,
+        "vlm.base_url": vlm_base_url,
+        "vlm.model": vlm_model,
+        "workers": workers,
+        "max_episodes": max_episodes,
+        "seed": seed,
+        "executor": executor,
+        "ray_address": address,
+    }
+    if agent == "oracle":
+        flags["oracle"] = True
+    elif agent is not None:
+        flags["oracle"] = False
+        flags["agent.variant"] = agent
+    return flags
+
+
+def _run_options(fn: Any) -> Any:  # noqa: ANN401 - click decorator plumbing
+    """Options shared by `run` and `ablate`."""
+    options = [
+        click.option("--split", default=None, help="Split name (episodes/<split>.json.gz); val."),
+        click.option("--vlm", default=None, help=f"VLM backend: {' | '.join(VLMS)} (prior)."),
+        click.option("--vlm-base-url", default=None, help="OpenAI-compatible server URL."),
+        click.option("--vlm-model", default=None, help="Model name on that server."),
+        click.option("--workers", type=int, default=None, help="Worker processes (1)."),
+        click.option("--max-episodes", type=int, default=None, help="Only the first K episodes."),
+        click.option("--seed", type=int, default=None, help="Run seed (0)."),
+        click.option("--executor", default=None, help="process (default) | ray."),
+        click.option("--address", default=None, help="Ray cluster address for --executor ray."),
+        click.option("--no-progress", is_flag=True, help="No progress bar."),
+        click.argument("overrides", nargs=-1),
+    ]
+    for opt in reversed(options):
+        fn = opt(fn)
+    return fn
+
+
+@click.command("run")
+@click.option("--agent", default=None, help=f"Agent: {' | '.join(AGENTS)} (full).")
+@click.option("--out", type=click.Path(path_type=Path), default=None, help="Run directory.")
+@click.option(
+    "--config", "config_file", type=click.Path(path_type=Path), default=None, help="YAML config."
+)
+@_run_options
+def run(
+    agent: str | None,
+    out: Path | None,
+    config_file: Path | None,
+    split: str | None,
+    vlm: str | None,
+    vlm_base_url: str | None,
+    vlm_model: str | None,
+    workers: int | None,
+    max_episodes: int | None,
+    seed: int | None,
+    executor: str | None,
+    address: str | None,
+    no_progress: bool,
+    overrides: tuple[str, ...],
+) -> None:
+    """Evaluate an agent on a split; resumes DIR (--out) if it holds a killed run.
+
+    OVERRIDES are dotted key=value settings, e.g. sim.max_steps=100 agent.prompt_level=basic.
+    """
+    from objnav_mj.bench.config import build_run_config
+    from objnav_mj.bench.executors import EpisodeFailed
+    from objnav_mj.bench.runner import run_benchmark
+
+    flags = _run_flags(
+        split, agent, vlm, vlm_base_url, vlm_model, workers, max_episodes, seed, executor, address
+    )
+    try:
+        config = build_run_config(config_file, flags, overrides)
+        summary = run_benchmark(config, out, progress=not no_progress)
+    except _input_errors() as exc:
+        _fail(_one_line(exc))
+    except EpisodeFailed as exc:
+        _fail(f"{exc} (finished episodes are kept; rerun to resume)", code=1)
+    click.echo(
+        f"{summary.run_dir}: {len(summary.records)}/{summary.total} episodes "
+        f"({summary.ran} run now, {summary.skipped} resumed), "
+        f"SR {100 * summary.success_rate:.1f}%, SPL {100 * summary.spl:.1f}%"
+    )
+
+
+def _html_hook(name: str) -> Any:  # noqa: ANN401
+    """objnav_mj.bench.viz.html.<name>, the HTML writers of the visualisation layer."""
+    try:
+        from objnav_mj.bench.viz import html
+    except ImportError as exc:
+        _fail(f"--html needs the visualisation layer (objnav_mj.bench.viz.html): {exc}")
+    hook = getattr(html, name, None)
+    if hook is None:
+        _fail(f"objnav_mj.bench.viz.html has no {name}()")
+    return hook
+
+
+@click.command("report")
+@click.argument("run_dir", type=click.Path(path_type=Path))
+@click.option("--out", type=click.Path(path_type=Path), default=None, help="Default DIR/report.")
+@click.option("--html", is_flag=True, help="Also write a static HTML report (visualisation).")
+def report(run_dir: Path, out: Path | None, html: bool) -> None:
+    """Summary tables of one run (Markdown, CSV, LaTeX); prints the Markdown."""
+    from objnav_mj.bench.records import read_records
+    from objnav_mj.bench.report import run_tables, write_tables
+    from objnav_mj.bench.rundir import read_config_document
+
+    try:
+        doc = read_config_document(run_dir)
+        records = read_records(run_dir)
+        tables = run_tables(records)
+    except _input_errors() as exc:
+        _fail(_one_line(exc))
+    except ValueError as exc:
+        _fail(f"{run_dir}: {exc}")
+    cfg = doc["config"]
+    title = (
+        f"{cfg.get('name') or Path(run_dir).name} on {cfg.get('split')} ({len(records)} episodes)"
+    )
+    out_dir = out or Path(run_dir) / "report"
+    md = write_tables(tables, out_dir, title)
+    click.echo(md.read_text())
+    click.echo(f"tables written to {out_dir}/ (summary.md, *.csv, *.tex)", err=True)
+    if html:
+        path = _html_hook("report_html")(Path(run_dir), out_dir)
+        click.echo(f"HTML report: {path}", err=True)
+
+
+def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
+    from objnav_mj.bench.records import read_records
+    from objnav_mj.bench.report import RunResult
+    from objnav_mj.bench.rundir import read_config_document
+
+    names = [s.strip() for s in labels.split(",")] if labels else []
+    if names and len(names) != len(run_dirs):
+        _fail(f"--labels has {len(names)} names for {len(run_dirs)} run directories")
+    runs = []
+    for k, d in enumerate(run_dirs):
+        doc = read_config_document(d)
+        label = names[k] if names else (doc["config"].get("name") or Path(d).name)
+        runs.append(RunResult(label, read_records(d)))
+    return runs
+
+
+@click.command("compare")
+@click.argument("run_dirs", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option("--labels", default=None, help="Comma-separated row names (default: run names).")
+@click.option("--out", type=click.Path(path_type=Path), default=None, help="Write tables here.")
+@click.option("--html", is_flag=True, help="Also write a static HTML comparison.")
+def compare(run_dirs: tuple[Path, ...], labels: str | None, out: Path | None, html: bool) -> None:
+    """Runs side by side (SR, SPL in %, N, 95% CI; best in bold), like the paper's Tables 2-3."""
+    from objnav_mj.bench.report import compare_table, to_markdown, write_tables
+
+    try:
+        runs = _load_runs(run_dirs, labels)
+    except _input_errors() as exc:
+        _fail(_one_line(exc))
+    table = compare_table(runs)
+    click.echo(to_markdown(table, bold=True))
+    ids = [sorted(r["episode_id"] for r in run.records) for run in runs]
+    if any(i != ids[0] for i in ids):
+        click.echo("note: the runs cover different episodes; N differs or sets differ", err=True)
+    if out is not None:
+        write_tables({"compare": table}, out, "comparison", bold=True)
+        click.echo(f"tables written to {out}/", err=True)
+    if html:
+        path = _html_hook("compare_html")(list(run_dirs), [r.label for r in runs], out or Path("."))
+        click.echo(f"HTML comparison: {path}", err=True)
+
+
+@click.command("ablate")
+@click.option("--preset", default="paper", help="Preset name in configs/presets/ or a YAML path.")
+@click.option("--out", type=click.Path(path_type=Path), required=True, help="One subdir per run.")
+@click.option("--only", default=None, help="Comma-separated subset of the preset's runs.")
+@_run_options
+def ablate(
+    preset: str,
+    out: Path,
+    only: str | None,
+    split: str | None,
+    vlm: str | None,
+    vlm_base_url: str | None,
+    vlm_model: str | None,
+    workers: int | None,
+    max_episodes: int | None,
+    seed: int | None,
+    executor: str | None,
+    address: str | None,
+    no_progress: bool,
+    overrides: tuple[str, ...],
+) -> None:
+    """Run every configuration of a preset (resumably) and write the comparison tables."""
+    from objnav_mj.bench.ablate import load_preset, run_preset
+    from objnav_mj.bench.executors import EpisodeFailed
+
+    flags = _run_flags(
+        split, None, vlm, vlm_base_url, vlm_model, workers, max_episodes, seed, executor, address
+    )
+    try:
+        spec = load_preset(preset)
+        subset = [s.strip() for s in only.split(",")] if only else None
+        md = run_preset(spec, out, flags, overrides, subset, progress=not no_progress)
+    except _input_errors() as exc:
+        _fail(_one_line(exc))
+    except EpisodeFailed as exc:
+        _fail(f"{exc} (finished episodes are kept; rerun to resume)", code=1)
+    click.echo(md.read_text())

@@ -1,0 +1,209 @@
+"""The run configuration: what is evaluated (sim, agent, VLM, split, seed) and how (workers).
+
+Precedence, lowest first: field defaults < `--config FILE.yaml` < command-line flags <
+`key=value` overrides (dotted keys, values parsed as YAML scalars). Every error is a
+`ConfigError` whose one-line message names the key (and the file, for YAML).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from objnav_mj.agent.config import AgentConfig
+from objnav_mj.bench.failures import FailureConfig
+from objnav_mj.sim.config import SimConfig
+from objnav_mj.vlm.config import VLMConfig
+
+Executor = Literal["process", "ray"]
+
+
+class ConfigError(ValueError):
+    """A bad configuration file, key or value; the one-line message names it."""
+
+
+class RunConfig(BaseModel):
+    """Everything one `objnav-bench run` needs; nested layers keep their own configs."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field("", description="label in comparison tables; default: the run dir name")
+    split: str = "val"
+    seed: int = 0
+    oracle: bool = Field(False, description="run sim's privileged OracleAgent instead of agent")
+    episodes_path: str | None = Field(None, description="episode file; default episodes/<split>")
+    scenes_root: str | None = Field(None, description="root scene_id is relative to")
+    max_episodes: int | None = Field(None, ge=1, description="first K episodes (file order)")
+    workers: int = Field(1, ge=1)
+    executor: Executor = "process"
+    ray_address: str | None = None
+    save_steps: bool = True
+    sim: SimConfig = Field(default_factory=SimConfig)
+    agent: AgentConfig = Field(default_factory=AgentConfig)
+    vlm: VLMConfig = Field(default_factory=VLMConfig)
+    failures: FailureConfig = Field(default_factory=FailureConfig)
+
+    @property
+    def agent_label(self) -> str:
+        """full | frontier | random | oracle."""
+        return "oracle" if self.oracle else self.agent.variant
+
+    @property
+    def uses_vlm(self) -> bool:
+        """Only the full agent queries a VLM backend."""
+        return not self.oracle and self.agent.variant == "full"
+
+
+EXECUTION_FIELDS: frozenset[str] = frozenset(
+    {
+        "name",
+        "max_episodes",
+        "workers",
+        "executor",
+        "ray_address",
+        "save_steps",
+        "episodes_path",
+        "scenes_root",
+    }
+)
+"""Fields that change how a run executes, not its per-episode results (not identity-checked;
+the episode file itself is checked by its sha256)."""
+
+SECRET_FIELDS: tuple[tuple[str, str], ...] = (("vlm", "api_key"),)
+"""Never written to config.yaml, never compared."""
+
+
+def _format_validation_error(exc: ValidationError, where: str) -> str:
+    first = exc.errors()[0]
+    key = ".".join(str(p) for p in first["loc"])
+    value = first.get("input")
+    shown = "" if isinstance(value, dict) else f" (got {value!r})"
+    more = f" (+{exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
+    return f"{where}config key {key!r}: {first['msg']}{shown}{more}"
+
+
+def validate_run_config(raw: dict[str, Any], where: str = "") -> RunConfig:
+    """Build a RunConfig from a plain mapping, with a one-line error naming the key."""
+    try:
+        return RunConfig.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(_format_validation_error(exc, where)) from None
+
+
+def load_yaml_mapping(path: Path) -> dict[str, Any]:
+    """Read a YAML mapping, naming the file on any error."""
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read config: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{path}: a config file must be a mapping, got {type(raw).__name__}")
+    return raw
+
+
+def _check_key(path: list[str], full: str) -> None:
+    """Raise ConfigError unless the dotted key names a RunConfig field (or a dict entry)."""
+    model: type[BaseModel] | None = RunConfig
+    for depth, part in enumerate(path):
+        if model is None:
+            return  # inside a free-form dict field
+        fields = model.model_fields
+        if part not in fields:
+            prefix = ".".join(path[:depth])
+            where = f" in {prefix!r}" if prefix else ""
+            raise ConfigError(
+                f"unknown config key {full!r}: no field {part!r}{where} "
+                f"(known: {', '.join(sorted(fields))})"
+            )
+        ann = fields[part].annotation
+        model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else None
+        if model is None and depth < len(path) - 1:
+            sub = fields[part].annotation
+            if getattr(sub, "__origin__", None) is not dict:
+                raise ConfigError(f"unknown config key {full!r}: {part!r} has no sub-keys")
+
+
+def deep_set(raw: dict[str, Any], dotted: str, value: Any) -> None:  # noqa: ANN401
+    """Set raw[a][b][c] = value for dotted 'a.b.c', creating mappings on the way."""
+    parts = dotted.split(".")
+    node = raw
+    for part in parts[:-1]:
+        nxt = node.get(part)
+        if not isinstance(nxt, dict):
+            nxt = {}
+            node[part] = nxt
+        node = nxt
+    node[parts[-1]] = value
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """'sim.max_steps=50' -> ('sim.max_steps', 50); the value is parsed as a YAML scalar."""
+    key, sep, value = text.partition("=")
+    key = key.strip()
+    if not sep or not key or any(p == "" for p in key.split(".")):
+        raise ConfigError(f"override {text!r} is not of the form key=value (e.g. sim.max_steps=50)")
+    try:
+        parsed = yaml.safe_load(value) if value.strip() else None
+    except yaml.YAMLError:
+        parsed = value
+    _check_key(key.split("."), key)
+    return key, parsed
+
+
+def build_run_config(
+    config_file: Path | None = None,
+    flags: dict[str, Any] | None = None,
+    overrides: list[str] | tuple[str, ...] = (),
+) -> RunConfig:
+    """Resolve defaults < YAML file < flags (dotted key -> value) < key=value overrides."""
+    raw: dict[str, Any] = {}
+    where = ""
+    if config_file is not None:
+        raw = load_yaml_mapping(config_file)
+        where = f"{config_file}: "
+        # validate the file alone first, so a bad key in it is reported against the file
+        validate_run_config(raw, where)
+    for key, value in (flags or {}).items():
+        if value is not None:
+            deep_set(raw, key, value)
+    for text in overrides:
+        key, value = parse_override(text)
+        deep_set(raw, key, value)
+    return validate_run_config(raw, "" if overrides or flags else where)
+
+
+def resolved_dict(config: RunConfig) -> dict[str, Any]:
+    """The configuration as plain YAML-able data, secrets removed."""
+    data = config.model_dump(mode="json")
+    for section, key in SECRET_FIELDS:
+        data.get(section, {}).pop(key, None)
+    return data
+
+
+def identity_dict(config: RunConfig) -> dict[str, Any]:
+    """The part of the configuration that determines per-episode results."""
+    data = resolved_dict(config)
+    for key in EXECUTION_FIELDS:
+        data.pop(key, None)
+    return data
+
+
+def diff_dicts(a: dict[str, Any], b: dict[str, Any], prefix: str = "") -> list[str]:
+    """Dotted keys whose values differ between two nested mappings (sorted)."""
+    out: list[str] = []
+    for key in sorted(set(a) | set(b)):
+        name = f"{prefix}{key}"
+        va, vb = a.get(key, "<missing>"), b.get(key, "<missing>")
+        if isinstance(va, dict) and isinstance(vb, dict):
+            out.extend(diff_dicts(va, vb, f"{name}."))
+        elif va != vb:
+            out.append(name)
+    return out

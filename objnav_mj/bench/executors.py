@@ -1,0 +1,137 @@
+"""Executors: where episodes run. In-process (1 worker), a spawn process pool, or Ray actors.
+
+Each worker owns one `EpisodeWorker` (one simulator / GL context) for its lifetime; episodes
+are handed out in scene order so a worker rarely reloads a scene. Results come back in
+completion order; the parent alone writes records, so lines never interleave.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing as mp
+from collections.abc import Iterator
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Any
+
+from objnav_mj.bench.config import RunConfig
+
+log = logging.getLogger(__name__)
+
+
+class EpisodeFailed(RuntimeError):
+    """An episode raised inside a worker; the message names the episode."""
+
+
+_WORKER: Any = None
+
+
+def _init_worker(config: dict[str, Any], run_dir: str) -> None:
+    """Process-pool initializer: one simulator per process (objnav_mj sets MUJOCO_GL)."""
+    global _WORKER
+    from objnav_mj.bench.episode import EpisodeWorker
+
+    _WORKER = EpisodeWorker(config, run_dir)
+
+
+def _run_in_worker(episode: dict[str, Any]) -> dict[str, Any]:
+    return _WORKER.run(episode)
+
+
+def _describe(exc: BaseException, episode_id: str) -> EpisodeFailed:
+    return EpisodeFailed(f"episode {episode_id!r} failed: {type(exc).__name__}: {exc}")
+
+
+def run_inline(
+    config: RunConfig, run_dir: Path, episodes: list[dict[str, Any]]
+) -> Iterator[dict[str, Any]]:
+    """Run episodes one after another in this process."""
+    from objnav_mj.bench.episode import EpisodeWorker
+
+    worker = EpisodeWorker(config, run_dir)
+    try:
+        for ep in episodes:
+            try:
+                yield worker.run(ep)
+            except Exception as exc:
+                raise _describe(exc, ep["episode_id"]) from exc
+    finally:
+        worker.close()
+
+
+def run_process_pool(
+    config: RunConfig, run_dir: Path, episodes: list[dict[str, Any]], workers: int
+) -> Iterator[dict[str, Any]]:
+    """Run episodes in `workers` spawned processes, yielding records as they finish."""
+    ctx = mp.get_context("spawn")
+    with ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=ctx,
+        initializer=_init_worker,
+        initargs=(config.model_dump(mode="python"), str(run_dir)),
+    ) as pool:
+        futures: dict[Future[dict[str, Any]], str] = {
+            pool.submit(_run_in_worker, ep): ep["episode_id"] for ep in episodes
+        }
+        pending = set(futures)
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in sorted(finished, key=lambda f: futures[f]):
+                    exc = fut.exception()
+                    if exc is not None:
+                        raise _describe(exc, futures[fut]) from exc
+                    yield fut.result()
+        finally:
+            for fut in pending:
+                fut.cancel()
+
+
+def run_ray(
+    config: RunConfig,
+    run_dir: Path,
+    episodes: list[dict[str, Any]],
+    workers: int,
+    address: str | None,
+) -> Iterator[dict[str, Any]]:
+    """Run episodes as Ray actor tasks (one simulator per actor) on an existing cluster.
+
+    With `address` None, a Ray runtime already initialised in this process is used (or a local
+    one is started). Workers write step files into `run_dir`, so on a multi-node cluster it
+    must be on a shared filesystem (or set save_steps=false).
+    """
+    try:
+        import ray
+        from ray.util import ActorPool
+    except ImportError as exc:  # optional extra
+        raise RuntimeError("--executor ray needs Ray: pip install 'objnav-mj[ray]'") from exc
+    from objnav_mj.bench.episode import EpisodeWorker
+
+    if not ray.is_initialized():
+        ray.init(address=address, log_to_driver=False)
+    remote_worker = ray.remote(num_cpus=1)(EpisodeWorker)
+    cfg = config.model_dump(mode="python")
+    actors = [remote_worker.remote(cfg, str(run_dir)) for _ in range(workers)]
+    pool = ActorPool(actors)
+    for ep in episodes:
+        pool.submit(lambda actor, e: actor.run.remote(e), ep)
+    try:
+        while pool.has_next():
+            try:
+                yield pool.get_next_unordered()
+            except ray.exceptions.RayError as exc:
+                raise EpisodeFailed(f"a Ray episode task failed: {exc}") from exc
+    finally:
+        for actor in actors:
+            ray.kill(actor)
+
+
+def run_episodes(
+    config: RunConfig, run_dir: Path, episodes: list[dict[str, Any]]
+) -> Iterator[dict[str, Any]]:
+    """Dispatch to the configured executor."""
+    if config.executor == "ray":
+        return run_ray(config, run_dir, episodes, config.workers, config.ray_address)
+    if config.workers == 1:
+        return run_inline(config, run_dir, episodes)
+    return run_process_pool(config, run_dir, episodes, config.workers)

@@ -1,0 +1,192 @@
+"""Per-episode records: `episodes.jsonl` (one line per finished episode) and step files.
+
+Crash safety: a line is written in one `write` call, flushed and fsynced before the runner counts
+the episode as done, so after a SIGKILL the file holds whole lines plus at most one partial last
+line. `read_records(repair=True)` detects that partial line and truncates it away; step files
+are written to a temporary name and renamed, so a step file either exists whole or not at all.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import logging
+import os
+import tempfile
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+RECORDS_FILE = "episodes.jsonl"
+STEPS_DIR = "steps"
+
+RECORD_FIELDS: tuple[str, ...] = (
+    "episode_id",
+    "scene_id",
+    "object_category",
+    "goal_room_type",
+    "success",
+    "spl",
+    "soft_spl",
+    "distance_to_goal",
+    "geodesic_distance",
+    "path_length",
+    "num_steps",
+    "stop_called",
+    "num_collisions",
+    "failure_mode",
+    "failure_reason",
+    "target_seen",
+    "vlm_calls",
+    "vlm_latency_s",
+    "vlm_tokens",
+    "parse_failures",
+    "episode_seed",
+    "wall_time_s",
+)
+"""Every record has exactly these keys (plus nothing else), in this order."""
+
+NONDETERMINISTIC_FIELDS: frozenset[str] = frozenset({"wall_time_s", "vlm_latency_s"})
+"""Timing fields: they differ between identical runs and are left out of identity checks."""
+
+
+class RecordsError(ValueError):
+    """episodes.jsonl is damaged beyond a partial last line; names the file and line."""
+
+
+def deterministic_view(record: dict[str, Any]) -> dict[str, Any]:
+    """The record without its timing fields: what must match between two runs."""
+    return {k: v for k, v in record.items() if k not in NONDETERMINISTIC_FIELDS}
+
+
+def read_records(run_dir: Path, repair: bool = False) -> list[dict[str, Any]]:
+    """All complete records of a run; with `repair`, cut off a half-written last line.
+
+    A partial last line (bytes after the final newline) is what a killed writer leaves; a broken
+    line that does end in a newline means the file was edited or corrupted and is an error.
+    """
+    path = Path(run_dir) / RECORDS_FILE
+    if not path.exists():
+        return []
+    data = path.read_bytes()
+    good_end = data.rfind(b"\n") + 1  # whole lines end with the newline written last
+    if good_end < len(data):
+        if not repair:
+            raise RecordsError(f"{path}: the last line is half-written (run again to repair)")
+        log.warning("%s: removing a half-written last line (%d bytes)", path, len(data) - good_end)
+        with open(path, "r+b") as fh:
+            fh.truncate(good_end)
+            fh.flush()
+            os.fsync(fh.fileno())
+    records: list[dict[str, Any]] = []
+    for lineno, raw in enumerate(data[:good_end].splitlines(), start=1):
+        try:
+            rec = json.loads(raw)
+        except json.JSONDecodeError as exc:
+            raise RecordsError(f"{path}: line {lineno} is not a valid JSON record: {exc}") from exc
+        if not isinstance(rec, dict) or "episode_id" not in rec:
+            raise RecordsError(f"{path}: line {lineno} has no episode_id")
+        records.append(rec)
+    ids = [r["episode_id"] for r in records]
+    if len(ids) != len(set(ids)):
+        dup = sorted({i for i in ids if ids.count(i) > 1})[0]
+        raise RecordsError(f"{path}: episode {dup!r} is recorded more than once")
+    return records
+
+
+class RecordWriter:
+    """Appends one JSON line per finished episode, durably (flush + fsync)."""
+
+    def __init__(self, run_dir: Path) -> None:
+        self.path = Path(run_dir) / RECORDS_FILE
+        self._fh = open(self.path, "ab")  # noqa: SIM115 - held open for the run's lifetime
+
+    def append(self, record: dict[str, Any]) -> None:
+        """Write one record as a single line and make it durable before returning."""
+        missing = [k for k in RECORD_FIELDS if k not in record]
+        if missing:
+            raise ValueError(f"record of {record.get('episode_id')!r} lacks fields {missing}")
+        ordered = {k: record[k] for k in RECORD_FIELDS}
+        line = json.dumps(ordered, allow_nan=True, separators=(",", ":")) + "\n"
+        self._fh.write(line.encode())
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+
+    def close(self) -> None:
+        """Close the file (records are already durable)."""
+        self._fh.close()
+
+    def __enter__(self) -> RecordWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _atomic_write(path: Path, write: Any) -> None:  # noqa: ANN401 - callable(fileobj)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _jsonable(obj: Any) -> Any:  # noqa: ANN401 - recursive conversion of arbitrary data
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def step_file_path(run_dir: Path, episode_id: str) -> Path:
+    """steps/<episode_id>.json.gz of an episode."""
+    return Path(run_dir) / STEPS_DIR / f"{episode_id}.json.gz"
+
+
+def write_step_file(
+    run_dir: Path,
+    episode_id: str,
+    payload: dict[str, Any],
+    map_snapshot: dict[str, Any] | None = None,
+) -> Path:
+    """Write the episode's step records (gzipped JSON) and map snapshot (.npz), atomically."""
+    path = step_file_path(run_dir, episode_id)
+    body = json.dumps(_jsonable(payload), separators=(",", ":"), sort_keys=True).encode()
+
+    def _gz(fh: Any) -> None:  # noqa: ANN401
+        with gzip.GzipFile(fileobj=fh, mode="wb", mtime=0) as gz:
+            gz.write(body)
+
+    _atomic_write(path, _gz)
+    if map_snapshot:
+        arrays = {k: np.asarray(v) for k, v in map_snapshot.items()}
+        _atomic_write(
+            path.with_name(f"{episode_id}.npz"), lambda fh: np.savez_compressed(fh, **arrays)
+        )
+    return path
+
+
+def read_step_file(run_dir: Path, episode_id: str) -> dict[str, Any]:
+    """The step payload of one episode (see write_step_file)."""
+    with gzip.open(step_file_path(run_dir, episode_id), "rt") as fh:
+        return json.load(fh)
+
+
+def records_by_id(records: Iterable[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """episode_id -> record."""
+    return {r["episode_id"]: r for r in records}

@@ -1,0 +1,221 @@
+"""Summary tables of one run and side-by-side comparisons of several (pandas).
+
+`run_tables(records)` gives overall / per category / per goal room type / per failure mode / VLM
+cost tables; `compare_table(runs)` gives the paper's Table 2/3 layout (SR and SPL in percent)
+with N and 95% intervals (Wilson for SR, fixed-seed bootstrap for SPL). Writers emit Markdown
+(best value in bold), CSV (plain numbers) and LaTeX (booktabs, best in bold).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from objnav_mj.bench.failures import PAPER_MODES, FailureMode
+from objnav_mj.bench.stats import bootstrap_mean_interval, wilson_interval
+
+
+def records_frame(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Records as a DataFrame sorted by episode_id (completion order does not matter)."""
+    df = pd.DataFrame(list(records))
+    if df.empty:
+        return df
+    return df.sort_values("episode_id").reset_index(drop=True)
+
+
+def _summary_row(df: pd.DataFrame) -> dict[str, Any]:
+    n = len(df)
+    k = int(df["success"].sum())
+    sr_lo, sr_hi = wilson_interval(k, n)
+    spl_lo, spl_hi = bootstrap_mean_interval(df["spl"].to_numpy(float))
+    return {
+        "N": n,
+        "SR": 100.0 * k / n,
+        "SR_lo": 100.0 * sr_lo,
+        "SR_hi": 100.0 * sr_hi,
+        "SPL": 100.0 * float(df["spl"].mean()),
+        "SPL_lo": 100.0 * spl_lo,
+        "SPL_hi": 100.0 * spl_hi,
+        "SoftSPL": 100.0 * float(df["soft_spl"].mean()),
+        "DTG_m": float(pd.to_numeric(df["distance_to_goal"], errors="coerce").mean()),
+        "steps": float(df["num_steps"].mean()),
+    }
+
+
+def _grouped(df: pd.DataFrame, column: str, label: str) -> pd.DataFrame:
+    rows = []
+    for value, sub in df.groupby(column, sort=True, dropna=False):
+        rows.append({label: value, **_summary_row(sub)})
+    return pd.DataFrame(rows)
+
+
+def failure_table(df: pd.DataFrame) -> pd.DataFrame:
+    """Count of each failure mode, as a share of failures and of all episodes."""
+    failed = df[~df["success"].astype(bool)]
+    counts = failed["failure_mode"].fillna("untagged").value_counts()
+    order = [m.value for m in FailureMode] + ["untagged"]
+    rows = []
+    for mode in order:
+        c = int(counts.get(mode, 0))
+        if c == 0 and mode == "untagged":
+            continue
+        rows.append(
+            {
+                "failure_mode": mode,
+                "paper_mode": mode in {m.value for m in PAPER_MODES},
+                "count": c,
+                "pct_of_failures": 100.0 * c / max(len(failed), 1),
+                "pct_of_episodes": 100.0 * c / max(len(df), 1),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def vlm_cost_table(df: pd.DataFrame) -> pd.DataFrame:
+    """VLM calls, latency and tokens per episode (and latency per call)."""
+    calls = float(df["vlm_calls"].sum())
+    return pd.DataFrame(
+        [
+            {
+                "episodes": len(df),
+                "calls_per_episode": float(df["vlm_calls"].mean()),
+                "latency_s_per_episode": float(df["vlm_latency_s"].mean()),
+                "latency_s_per_call": float(df["vlm_latency_s"].sum()) / calls if calls else 0.0,
+                "tokens_per_episode": float(df["vlm_tokens"].mean()),
+                "parse_failures_per_episode": float(df["parse_failures"].mean()),
+                "parse_failure_rate": float(df["parse_failures"].sum()) / calls if calls else 0.0,
+                "wall_s_per_episode": float(df["wall_time_s"].mean()),
+            }
+        ]
+    )
+
+
+def run_tables(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
+    """The report's tables, keyed by file stem."""
+    df = records_frame(records)
+    if df.empty:
+        raise ValueError("the run has no finished episodes yet")
+    return {
+        "overall": pd.DataFrame([_summary_row(df)]),
+        "per_category": _grouped(df, "object_category", "category"),
+        "per_room_type": _grouped(df, "goal_room_type", "goal_room_type"),
+        "failure_modes": failure_table(df),
+        "vlm_cost": vlm_cost_table(df),
+    }
+
+
+@dataclass
+class RunResult:
+    """One run's label and records, for comparison tables."""
+
+    label: str
+    records: list[dict[str, Any]]
+
+
+def compare_table(runs: Sequence[RunResult]) -> pd.DataFrame:
+    """One row per run: N, SR and SPL in percent with their 95% intervals."""
+    rows = []
+    for run in runs:
+        df = records_frame(run.records)
+        if df.empty:
+            rows.append({"run": run.label, "N": 0})
+            continue
+        s = _summary_row(df)
+        rows.append({"run": run.label, **{k: s[k] for k in s if k not in ("DTG_m", "steps")}})
+    return pd.DataFrame(rows)
+
+
+# --- writers ---------------------------------------------------------------------------------
+
+BEST_COLUMNS = ("SR", "SPL")
+
+
+def _fmt(value: Any, digits: int = 1) -> str:  # noqa: ANN401
+    if isinstance(value, bool | np.bool_):
+        return "yes" if value else "no"
+    if isinstance(value, float | np.floating):
+        return "-" if not np.isfinite(value) else f"{value:.{digits}f}"
+    return str(value)
+
+
+def _display_frame(df: pd.DataFrame, bold: str | None) -> pd.DataFrame:
+    """Strings for Markdown/LaTeX: intervals merged into 'lo-hi', best values in bold."""
+    out = pd.DataFrame(index=df.index)
+    best: dict[str, float] = {}
+    if bold is not None and len(df) > 1:
+        for col in BEST_COLUMNS:
+            if col in df:
+                best[col] = float(pd.to_numeric(df[col], errors="coerce").max())
+    for col in df.columns:
+        if col.endswith("_lo") or col.endswith("_hi"):
+            continue
+        cells = [_fmt(v, 3 if col.endswith("_s") or "per_" in col else 1) for v in df[col]]
+        if col in best:
+            cells = [
+                (bold.format(c) if np.isclose(float(v), best[col]) else c)
+                for c, v in zip(cells, df[col], strict=True)
+            ]
+        out[col] = cells
+        if f"{col}_lo" in df:
+            out[f"{col} 95% CI"] = [
+                f"{_fmt(lo)}-{_fmt(hi)}"
+                for lo, hi in zip(df[f"{col}_lo"], df[f"{col}_hi"], strict=True)
+            ]
+    return out
+
+
+def rename_percent(df: pd.DataFrame) -> pd.DataFrame:
+    """Column headers with units, as the paper's tables."""
+    names = {"SR": "SR (%)", "SPL": "SPL (%)", "SoftSPL": "SoftSPL (%)"}
+    return df.rename(columns=lambda c: names.get(c, c))
+
+
+def to_markdown(df: pd.DataFrame, bold: bool = False) -> str:
+    """Markdown table; with `bold`, the best SR/SPL of the rows in bold."""
+    return rename_percent(_display_frame(df, "**{}**" if bold else None)).to_markdown(
+        index=False, disable_numparse=True
+    )
+
+
+def _latex_escape(text: str) -> str:
+    for a, b in (
+        ("\\", r"\textbackslash{}"),
+        ("_", r"\_"),
+        ("%", r"\%"),
+        ("&", r"\&"),
+        ("#", r"\#"),
+    ):
+        text = text.replace(a, b)
+    return text
+
+
+def to_latex(df: pd.DataFrame, caption: str = "", bold: bool = False) -> str:
+    """booktabs LaTeX table; with `bold`, the best SR/SPL of the rows in bold."""
+    disp = _display_frame(df, "@@BOLD@@{}@@END@@" if bold else None)
+    disp = disp.map(_latex_escape)
+    disp.columns = [_latex_escape(c) for c in rename_percent(disp).columns]
+    tex = disp.to_latex(index=False, caption=caption or None, escape=False)
+    return tex.replace("@@BOLD@@", r"\textbf{").replace("@@END@@", "}")
+
+
+def write_tables(
+    tables: dict[str, pd.DataFrame], out_dir: Path, title: str, bold: bool = False
+) -> Path:
+    """Each table as <stem>.csv and <stem>.tex, all of them in one summary.md."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    parts = [f"# {title}", ""]
+    for stem, df in tables.items():
+        df.to_csv(out_dir / f"{stem}.csv", index=False, float_format="%.4f")
+        (out_dir / f"{stem}.tex").write_text(
+            to_latex(df, caption=f"{title}: {stem}", bold=bold) + "\n"
+        )
+        parts += [f"## {stem.replace('_', ' ')}", "", to_markdown(df, bold=bold), ""]
+    md = out_dir / "summary.md"
+    md.write_text("\n".join(parts))
+    return md

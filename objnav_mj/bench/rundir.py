@@ -1,0 +1,166 @@
+"""The run directory's `config.yaml`: written once, checked on every resume.
+
+It holds the resolved configuration, the episode file's sha256 (the data the numbers are about)
+and software versions. A later run on the same directory must have the same configuration
+(execution fields such as `workers` excepted) and the same episode file, or it is refused, so a
+directory never mixes results of two setups. Version differences are only logged.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import platform
+from datetime import UTC, datetime
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from objnav_mj.bench.config import (
+    ConfigError,
+    RunConfig,
+    diff_dicts,
+    identity_dict,
+    resolved_dict,
+)
+
+log = logging.getLogger(__name__)
+
+CONFIG_FILE = "config.yaml"
+_PACKAGES = ("objnav-mj", "mujoco", "numpy", "scipy", "pydantic", "opencv-python-headless")
+
+
+class RunDirError(ValueError):
+    """The output directory belongs to a different configuration or is unreadable."""
+
+
+def file_sha256(path: Path) -> str:
+    """sha256 hex digest of a file."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def software_versions() -> dict[str, str]:
+    """Versions of Python, the packages that shape results, and the scene generator."""
+    out = {"python": platform.python_version()}
+    for name in _PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    try:
+        from objnav_mj.scenes.version import GENERATOR_VERSION
+
+        out["scene_generator"] = str(GENERATOR_VERSION)
+    except ImportError:
+        out["scene_generator"] = "unknown"
+    return out
+
+
+def _display_path(path: Path) -> str:
+    """Path relative to the repository root when inside it (committed results stay portable)."""
+    from objnav_mj.paths import data_root
+
+    try:
+        return str(Path(path).resolve().relative_to(data_root().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def config_document(config: RunConfig, episodes_file: Path) -> dict[str, Any]:
+    """What config.yaml holds."""
+    return {
+        "config": resolved_dict(config),
+        "data": {
+            "episodes_file": _display_path(episodes_file),
+            "episodes_sha256": file_sha256(episodes_file),
+        },
+        "software": software_versions(),
+        "created_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+    }
+
+
+def read_config_document(run_dir: Path) -> dict[str, Any]:
+    """Parsed config.yaml of a run directory."""
+    path = Path(run_dir) / CONFIG_FILE
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise RunDirError(f"{path}: cannot read: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        raise RunDirError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+    if not isinstance(doc, dict) or "config" not in doc:
+        raise RunDirError(f"{path}: not an objnav-bench run config (no 'config' section)")
+    return doc
+
+
+def load_run_config(run_dir: Path) -> RunConfig:
+    """The RunConfig a run directory was created with."""
+    doc = read_config_document(run_dir)
+    try:
+        return RunConfig.model_validate(doc["config"])
+    except Exception as exc:  # pydantic ValidationError: name the file
+        raise RunDirError(f"{Path(run_dir) / CONFIG_FILE}: invalid config: {exc}") from None
+
+
+def check_compatible(run_dir: Path, config: RunConfig, episodes_file: Path) -> None:
+    """Refuse (RunDirError) a directory made with another configuration or episode file."""
+    doc = read_config_document(run_dir)
+    path = Path(run_dir) / CONFIG_FILE
+    try:
+        old = identity_dict(RunConfig.model_validate(doc["config"]))
+    except Exception:
+        old = {k: v for k, v in doc["config"].items()}
+    new = identity_dict(config)
+    changed = diff_dicts(old, new)
+    if changed:
+        shown = ", ".join(changed[:5]) + (
+            f" (+{len(changed) - 5} more)" if len(changed) > 5 else ""
+        )
+        raise RunDirError(
+            f"{run_dir} holds a run with a different configuration ({shown} differ, see {path}); "
+            "use another --out or the same settings"
+        )
+    old_sha = doc.get("data", {}).get("episodes_sha256")
+    if old_sha and old_sha != file_sha256(episodes_file):
+        raise RunDirError(
+            f"{run_dir} was run on a different version of {episodes_file} (sha256 differs); "
+            "use another --out"
+        )
+    old_sw = doc.get("software", {})
+    now = software_versions()
+    for key, value in now.items():
+        if old_sw.get(key) not in (None, value):
+            log.warning("%s: %s was %s, now %s", path, key, old_sw.get(key), value)
+
+
+def prepare_run_dir(run_dir: Path, config: RunConfig, episodes_file: Path) -> bool:
+    """Create the directory and config.yaml, or check an existing one; True when resuming."""
+    run_dir = Path(run_dir)
+    path = run_dir / CONFIG_FILE
+    if path.exists():
+        check_compatible(run_dir, config, episodes_file)
+        return True
+    if run_dir.exists() and any(p.name != ".gitkeep" for p in run_dir.iterdir()):
+        raise RunDirError(f"{run_dir} is not empty and has no {CONFIG_FILE}; use another --out")
+    run_dir.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{CONFIG_FILE}.tmp")
+    tmp.write_text(yaml.safe_dump(config_document(config, episodes_file), sort_keys=False))
+    tmp.replace(path)
+    return False
+
+
+__all__ = [
+    "CONFIG_FILE",
+    "ConfigError",
+    "RunDirError",
+    "check_compatible",
+    "load_run_config",
+    "prepare_run_dir",
+    "software_versions",
+]

@@ -1,0 +1,149 @@
+"""`objnav-bench run`: validate everything, then evaluate the pending episodes of a split.
+
+Order matters for "writing nothing misleading": the configuration, the split, the episode
+file and the VLM server are all checked before the output directory is created or touched.
+Resume: records already in `episodes.jsonl` are skipped (a half-written last line is repaired
+first), so rerunning a killed command finishes the split without losing or duplicating any.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from objnav_mj.bench.config import ConfigError, RunConfig
+from objnav_mj.bench.episode import resolve_data_paths
+from objnav_mj.bench.records import RecordWriter, read_records, records_by_id
+from objnav_mj.bench.rundir import prepare_run_dir
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class RunSummary:
+    """What a finished (or resumed) run did."""
+
+    run_dir: Path
+    total: int
+    skipped: int
+    ran: int
+    records: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def success_rate(self) -> float:
+        """Fraction of recorded episodes that succeeded."""
+        return sum(r["success"] for r in self.records) / max(len(self.records), 1)
+
+    @property
+    def spl(self) -> float:
+        """Mean SPL of the recorded episodes."""
+        return sum(r["spl"] for r in self.records) / max(len(self.records), 1)
+
+
+def default_out_dir(config: RunConfig) -> Path:
+    """runs/<split>-<agent>[-<vlm>] (the VLM only matters for the full agent)."""
+    parts = [config.split, config.agent_label]
+    if config.uses_vlm:
+        parts.append(config.vlm.backend)
+    return Path("runs") / "-".join(parts)
+
+
+def known_splits() -> list[str]:
+    """Splits with a committed episode file."""
+    from objnav_mj import paths
+
+    root = paths.data_root() / "episodes"
+    return sorted(p.name[: -len(".json.gz")] for p in root.glob("*.json.gz"))
+
+
+def load_split_episodes(config: RunConfig) -> list[Any]:
+    """The episodes this configuration evaluates (first max_episodes in file order)."""
+    from objnav_mj.episodes.schema import load_episodes
+
+    episodes_file, scenes_root = resolve_data_paths(config)
+    if not episodes_file.exists():
+        if config.episodes_path:
+            raise ConfigError(f"episodes_path {str(episodes_file)!r} does not exist")
+        known = ", ".join(known_splits()) or "none"
+        raise ConfigError(
+            f"unknown split {config.split!r}: no episode file {episodes_file} (known: {known})"
+        )
+    if not scenes_root.is_dir():
+        raise ConfigError(f"scenes_root {str(scenes_root)!r} is not a directory")
+    episodes = load_episodes(episodes_file)
+    if config.max_episodes is not None:
+        episodes = episodes[: config.max_episodes]
+    missing = sorted({e.scene_id for e in episodes if not (scenes_root / e.scene_id).exists()})
+    if missing:
+        raise ConfigError(f"scene {missing[0]!r} of {episodes_file} not found under {scenes_root}")
+    return episodes
+
+
+def preflight(config: RunConfig) -> list[Any]:
+    """Every check that must pass before the output directory is touched."""
+    episodes = load_split_episodes(config)
+    if config.uses_vlm:
+        from objnav_mj.bench.vlm_probe import probe_vlm
+
+        probe_vlm(config.vlm)
+    if config.executor == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise ConfigError("executor 'ray' needs Ray: pip install 'objnav-mj[ray]'") from None
+    return episodes
+
+
+def _progress_postfix(records: list[dict[str, Any]]) -> dict[str, str]:
+    n = max(len(records), 1)
+    return {
+        "SR": f"{100.0 * sum(r['success'] for r in records) / n:.1f}%",
+        "SPL": f"{100.0 * sum(r['spl'] for r in records) / n:.1f}%",
+    }
+
+
+def run_benchmark(
+    config: RunConfig, out_dir: Path | None = None, progress: bool = True
+) -> RunSummary:
+    """Evaluate the split's pending episodes into out_dir and return what was recorded."""
+    from tqdm import tqdm
+
+    from objnav_mj.bench.executors import run_episodes
+
+    episodes = preflight(config)
+    run_dir = Path(out_dir) if out_dir is not None else default_out_dir(config)
+    prepare_run_dir(run_dir, config, resolve_data_paths(config)[0])
+    done = records_by_id(read_records(run_dir, repair=True))
+    wanted = {e.episode_id for e in episodes}
+    records = [r for r in done.values() if r["episode_id"] in wanted]
+    order = {e.episode_id: k for k, e in enumerate(episodes)}
+    pending = sorted(
+        (e for e in episodes if e.episode_id not in done),
+        key=lambda e: (e.scene_id, order[e.episode_id]),
+    )
+    log.info("%s: %d episodes, %d done, %d to run", run_dir, len(episodes), len(done), len(pending))
+    summary = RunSummary(run_dir, len(episodes), len(episodes) - len(pending), 0, records)
+    if not pending:
+        return summary
+    bar = tqdm(
+        total=len(episodes),
+        initial=summary.skipped,
+        desc=run_dir.name,
+        unit="ep",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
+    try:
+        with RecordWriter(run_dir) as writer:
+            payloads = [e.model_dump(mode="json") for e in pending]
+            for record in run_episodes(config, run_dir, payloads):
+                writer.append(record)
+                records.append(record)
+                summary.ran += 1
+                bar.set_postfix(_progress_postfix(records), refresh=False)
+                bar.update(1)
+    finally:
+        bar.close()
+    return summary

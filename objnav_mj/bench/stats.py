@@ -1,0 +1,47 @@
+"""Confidence intervals for SR and SPL, so a reader of a comparison sees whether a gap is real.
+
+SR is a binomial proportion: Wilson score interval (scipy's `binomtest`). SPL is a bounded mean
+of a skewed per-episode score: percentile bootstrap with a fixed seed (scipy's `bootstrap`), so
+the same records always give the same interval.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+BOOTSTRAP_SEED = 0
+BOOTSTRAP_RESAMPLES = 2000
+
+
+def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """Wilson score interval of a success proportion; (nan, nan) for n = 0."""
+    if n <= 0:
+        return (float("nan"), float("nan"))
+    ci = stats.binomtest(int(successes), int(n)).proportion_ci(
+        confidence_level=confidence, method="wilson"
+    )
+    return (float(ci.low), float(ci.high))
+
+
+def bootstrap_mean_interval(
+    values: np.ndarray | list[float],
+    confidence: float = 0.95,
+    seed: int = BOOTSTRAP_SEED,
+    n_resamples: int = BOOTSTRAP_RESAMPLES,
+) -> tuple[float, float]:
+    """Percentile-bootstrap interval of the mean with a fixed seed (deterministic)."""
+    x = np.asarray(values, dtype=float)
+    if x.size == 0:
+        return (float("nan"), float("nan"))
+    if x.size == 1 or np.all(x == x[0]):
+        return (float(x[0]), float(x[0]))
+    res = stats.bootstrap(
+        (x,),
+        np.mean,
+        confidence_level=confidence,
+        n_resamples=n_resamples,
+        method="percentile",
+        rng=np.random.default_rng(seed),
+    )
+    return (float(res.confidence_interval.low), float(res.confidence_interval.high))
