@@ -190,7 +190,9 @@ def test_cross_level_not_when_agent_reaches_goal_floor():
     assert mode(t) != FailureMode.CROSS_LEVEL
 
 
-@pytest.mark.parametrize("fraction,expected", [(0.004, None), (0.006, FailureMode.IN_VIEW_OVERSIGHT)])
+@pytest.mark.parametrize(
+    "fraction,expected", [(0.004, None), (0.006, FailureMode.IN_VIEW_OVERSIGHT)]
+)
 def test_seen_threshold_is_a_fraction_of_the_image(fraction, expected):
     infos = straight_walk(200)
     infos[10]["target_pixels"] = int(fraction * PIX)
