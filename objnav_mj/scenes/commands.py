@@ -1,0 +1,102 @@
+"""Click commands of the scenes layer: generate scenes, validate, show scene.
+
+Module-level imports stay light (click only); the heavy modules load inside each command.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+
+def parse_seeds(text: str) -> list[int]:
+    """'0-19' or '0,3,7-9' -> sorted unique seeds; BadParameter on anything else."""
+    seeds: set[int] = set()
+    for part in text.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        try:
+            if "-" in part:
+                lo, hi = (int(v) for v in part.split("-", 1))
+                if hi < lo:
+                    raise ValueError
+                seeds.update(range(lo, hi + 1))
+            else:
+                seeds.add(int(part))
+        except ValueError:
+            raise click.BadParameter(f"{part!r} is not a seed or a range like 0-19",
+                                     param_hint="--seeds") from None
+    if not seeds or min(seeds) < 0:
+        raise click.BadParameter(f"{text!r}: need non-negative seeds", param_hint="--seeds")
+    return sorted(seeds)
+
+
+@click.command("scenes")
+@click.option("--seeds", "seeds_text", default="0-19", show_default=True,
+              help="Seeds to generate, e.g. 0-19 or 0,5,10-12.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+              required=True, help="Output directory for house_<seed>.xml / .json.")
+def generate_scenes(seeds_text: str, out_dir: Path) -> None:
+    """Generate procedural houses (MJCF + metadata JSON), one per seed."""
+    from tqdm import tqdm
+
+    from objnav_mj.scenes.generate import GenerationError, write_house
+
+    seeds = parse_seeds(seeds_text)
+    for seed in tqdm(seeds, desc="houses", unit="house", disable=len(seeds) < 2):
+        try:
+            write_house(seed, out_dir)
+        except GenerationError as exc:
+            raise click.ClickException(str(exc)) from exc
+    click.echo(f"wrote {len(seeds)} houses to {out_dir}")
+
+
+@click.command("validate")
+@click.argument("path", type=click.Path(exists=True, path_type=Path))
+@click.option("--quiet", is_flag=True, help="Only print problems and the summary.")
+def validate(path: Path, quiet: bool) -> None:
+    """Check every scene in PATH (a directory or one .xml): compiles, connected, reachable,
+    no interpenetration; exits non-zero naming the file and the object ids of any problem."""
+    from objnav_mj.scenes.metadata import SceneFileError
+    from objnav_mj.scenes.validate import validate_dir, validate_scene
+
+    try:
+        reports = [validate_scene(path)] if path.is_file() else validate_dir(path)
+    except SceneFileError as exc:
+        raise click.ClickException(str(exc)) from exc
+    bad = 0
+    for rep in reports:
+        if rep.ok:
+            if not quiet:
+                counts = ", ".join(f"{k}={v}" for k, v in rep.category_counts.items())
+                click.echo(f"OK   {rep.path}: {counts}")
+        else:
+            bad += 1
+            for problem in rep.problems:
+                click.echo(f"FAIL {rep.path}: {problem}", err=True)
+    click.echo(f"{len(reports) - bad}/{len(reports)} scenes valid")
+    if bad:
+        raise SystemExit(1)
+
+
+@click.command("scene")
+@click.argument("xml_path", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--out", "out_png", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="PNG of the top-down drawing.")
+@click.option("--ego", is_flag=True,
+              help="Also render egocentric 640x480 views per room into <out>_ego.png.")
+@click.option("--per-room", default=2, show_default=True, help="Egocentric views per room.")
+def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
+    """Draw a scene from above with room types and object categories labelled."""
+    from objnav_mj.scenes.metadata import SceneFileError
+    from objnav_mj.scenes.show import draw_topdown, render_ego_views
+
+    try:
+        click.echo(f"wrote {draw_topdown(xml_path, out_png)}")
+        if ego:
+            ego_png = out_png.with_name(out_png.stem + "_ego.png")
+            click.echo(f"wrote {render_ego_views(xml_path, ego_png, per_room)}")
+    except SceneFileError as exc:
+        raise click.ClickException(str(exc)) from exc

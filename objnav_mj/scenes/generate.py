@@ -1,0 +1,100 @@
+"""House generation: floor plan -> furnishing -> MJCF + metadata, resampled until valid.
+
+`generate_house(seed)` is a pure function of the seed and GENERATOR_VERSION: attempt k uses
+`numpy.random.default_rng([seed, k])` (and per-room streams derived from it), so retries are
+deterministic too.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from objnav_mj.scenes.floorplan import generate_floor_plan
+from objnav_mj.scenes.metadata import Door, Room, SceneMetadata, SceneObject, save_metadata
+from objnav_mj.scenes.mjcf import ObjectInstance, build_spec
+from objnav_mj.scenes.placement import furnish_room
+from objnav_mj.scenes.priors import default_priors
+from objnav_mj.scenes.validate import validate_model
+from objnav_mj.scenes.version import GENERATOR_VERSION
+
+log = logging.getLogger(__name__)
+MAX_ATTEMPTS = 20
+
+
+class GenerationError(RuntimeError):
+    """No valid house came out of MAX_ATTEMPTS tries for a seed."""
+
+
+def _r(v: float, nd: int = 4) -> float:
+    return round(float(v), nd) + 0.0
+
+
+def _metadata(seed: int, plan: object, objects: list[ObjectInstance]) -> SceneMetadata:
+    b = plan.bounds  # type: ignore[attr-defined]
+    rooms = [Room(id=r.id, type=r.type, polygon=[(_r(x), _r(y)) for x, y in r.rect.polygon()])
+             for r in plan.rooms]  # type: ignore[attr-defined]
+    doors = [Door(id=d.id, room_a=d.room_a, room_b=d.room_b, p0=(_r(d.p0[0]), _r(d.p0[1])),
+                  p1=(_r(d.p1[0]), _r(d.p1[1])), width=_r(d.width, 3))
+             for d in plan.doors]  # type: ignore[attr-defined]
+    objs = []
+    for inst in objects:
+        p = inst.placed
+        lo, hi = p.model.aabb()
+        fp = p.footprint
+        objs.append(SceneObject(
+            instance_id=inst.instance_id, category=p.model.category, room_id=p.room_id,
+            position=(_r(p.x), _r(p.y), _r(p.z)), yaw=_r(p.yaw, 6),
+            aabb_min=(_r(fp.x0), _r(fp.y0), _r(p.z + lo[2])),
+            aabb_max=(_r(fp.x1), _r(fp.y1), _r(p.z + hi[2])),
+        ))
+    return SceneMetadata(
+        generator_version=GENERATOR_VERSION, seed=seed, floor_z=0.0,
+        bounds_min=(_r(b.x0), _r(b.y0)), bounds_max=(_r(b.x1), _r(b.y1)),
+        rooms=rooms, doors=doors, objects=objs,
+    )
+
+
+def _attempt(seed: int, attempt: int) -> tuple[str, SceneMetadata, list[str]]:
+    rng = np.random.default_rng([seed, attempt])
+    plan = generate_floor_plan(rng)
+    priors = default_priors()
+    instances: list[ObjectInstance] = []
+    for room in plan.rooms:
+        room_rng = np.random.default_rng([seed, attempt, 1000 + room.id])
+        for placed in furnish_room(room, plan, priors.get(room.type), room_rng):
+            instances.append(ObjectInstance(len(instances) + 1, placed))
+    style_rng = np.random.default_rng([seed, attempt, 999])
+    spec = build_spec(plan, instances, style_rng, f"house_{seed}")
+    xml = spec.to_xml()
+    meta = _metadata(seed, plan, instances)
+    model = mujoco.MjModel.from_xml_string(xml)
+    report = validate_model(model, meta, f"house_{seed} attempt {attempt}")
+    return xml, meta, report.problems
+
+
+def generate_house(seed: int) -> tuple[str, SceneMetadata]:
+    """MJCF text and metadata of house `seed`; invalid samples are redrawn deterministically."""
+    if seed < 0:
+        raise ValueError(f"seed must be non-negative, got {seed}")
+    problems: list[str] = []
+    for attempt in range(MAX_ATTEMPTS):
+        xml, meta, problems = _attempt(seed, attempt)
+        if not problems:
+            return xml, meta
+        log.info("house %d attempt %d invalid: %s", seed, attempt, "; ".join(problems[:3]))
+    raise GenerationError(f"seed {seed}: no valid house in {MAX_ATTEMPTS} attempts: {problems[:3]}")
+
+
+def write_house(seed: int, out_dir: Path) -> Path:
+    """Write DIR/house_<seed>.xml and .json; returns the XML path."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    xml, meta = generate_house(seed)
+    xml_path = out_dir / f"house_{seed}.xml"
+    xml_path.write_text(xml)
+    save_metadata(meta, xml_path.with_suffix(".json"))
+    return xml_path

@@ -1,0 +1,85 @@
+"""Placement priors: the YAML data file saying what goes where, loaded into typed entries."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from objnav_mj.scenes.furniture import BUILDERS
+from objnav_mj.scenes.metadata import SceneFileError
+
+PRIORS_PATH = Path(__file__).resolve().parent / "data" / "priors.yaml"
+PlaceMode = Literal["wall", "corner", "middle", "facing", "front", "beside", "around", "ontop"]
+ANCHORED = {"facing", "front", "beside", "around", "ontop"}
+
+
+class PriorEntry(BaseModel):
+    """One line of a room type's object list."""
+
+    model_config = ConfigDict(extra="forbid")
+    category: str
+    variant: str = ""
+    name: str | None = None
+    prob: float = Field(1.0, ge=0.0, le=1.0)
+    count: tuple[int, int] = (1, 1)
+    place: PlaceMode = "wall"
+    anchor: str | None = None
+    gap: tuple[float, float] = (0.03, 0.1)
+    tries: int = Field(30, ge=1)
+
+    @model_validator(mode="after")
+    def _check(self) -> PriorEntry:
+        if self.category not in BUILDERS:
+            raise ValueError(f"unknown category {self.category!r}")
+        if (self.place in ANCHORED) != (self.anchor is not None):
+            raise ValueError(f"place {self.place!r} needs an anchor exactly when anchored")
+        if not 0 <= self.count[0] <= self.count[1]:
+            raise ValueError(f"count {self.count} must be [min, max] with 0 <= min <= max")
+        return self
+
+
+class RoomPrior(BaseModel):
+    """The ordered object list of one room type."""
+
+    model_config = ConfigDict(extra="forbid")
+    objects: list[PriorEntry] = []
+
+
+def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
+    """Read and validate a priors YAML file (SceneFileError names the file and the field)."""
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise SceneFileError(f"{path}: cannot read placement priors: {exc}") from exc
+    if not isinstance(raw, dict):
+        raise SceneFileError(f"{path}: expected a mapping of room type -> priors")
+    out: dict[str, RoomPrior] = {}
+    for room_type, body in raw.items():
+        try:
+            prior = RoomPrior.model_validate(body)
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            field = ".".join(str(p) for p in first["loc"])
+            raise SceneFileError(f"{path}: {room_type}.{field}: {first['msg']}") from exc
+        names = set()
+        for e in prior.objects:
+            if e.anchor is not None and e.anchor not in names:
+                raise SceneFileError(
+                    f"{path}: {room_type}: anchor {e.anchor!r} of {e.category} is not named "
+                    "by an earlier entry"
+                )
+            if e.name:
+                names.add(e.name)
+        out[str(room_type)] = prior
+    return out
+
+
+@lru_cache(maxsize=1)
+def default_priors() -> dict[str, RoomPrior]:
+    """The packaged priors (cached: read once per process)."""
+    return load_priors(PRIORS_PATH)

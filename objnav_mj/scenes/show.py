@@ -1,0 +1,199 @@
+"""Pictures of a scene: a labelled top-down plan (matplotlib) and egocentric RGB views.
+
+Egocentric views use the agent's camera: 0.88 m above the floor, horizontal, 640 x 480,
+horizontal field of view 79 degrees (MuJoCo's fovy is vertical, converted below).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from objnav_mj.scenes.metadata import SceneMetadata, load_metadata, metadata_path_for
+
+CAMERA_HEIGHT = 0.88
+WIDTH, HEIGHT = 640, 480
+HFOV_DEG = 79.0
+ROOM_COLOURS = {
+    "living_room": "#f4d8a8", "kitchen": "#c9e4c5", "dining_room": "#f2c6b4",
+    "bedroom": "#c6d5f2", "bathroom": "#b9e6ef", "office": "#e0d2ee", "corridor": "#e3e3e3",
+}
+TARGETS = ("chair", "sofa", "bed", "toilet", "tv_monitor", "plant")
+
+
+def vertical_fov_deg(hfov_deg: float = HFOV_DEG, width: int = WIDTH, height: int = HEIGHT) -> float:
+    """MuJoCo's (vertical) fovy for a horizontal field of view at this aspect ratio."""
+    return math.degrees(2 * math.atan(math.tan(math.radians(hfov_deg) / 2) * height / width))
+
+
+@dataclass(frozen=True)
+class View:
+    """An egocentric camera pose inside a room."""
+
+    room_id: int
+    room_type: str
+    x: float
+    y: float
+    heading: float  # radians, 0 = +x
+
+
+def draw_topdown(xml_path: Path, out_png: Path) -> Path:
+    """Top-down drawing: rooms coloured and labelled by type, walls, objects by category."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon, Rectangle
+
+    from objnav_mj.scenes.validate import geom_names, geom_world_aabbs, load_model
+
+    xml_path = Path(xml_path)
+    model = load_model(xml_path)
+    meta = load_metadata(metadata_path_for(xml_path))
+    w = meta.bounds_max[0] - meta.bounds_min[0]
+    h = meta.bounds_max[1] - meta.bounds_min[1]
+    fig, ax = plt.subplots(figsize=(max(6.0, w * 0.9), max(5.0, h * 0.9)), dpi=110)
+    for room in meta.rooms:
+        ax.add_patch(Polygon(room.polygon, closed=True, fc=ROOM_COLOURS.get(room.type, "#eeeeee"),
+                             ec="none"))
+        cx = float(np.mean([p[0] for p in room.polygon]))
+        cy = float(np.mean([p[1] for p in room.polygon]))
+        ax.text(cx, cy, f"{room.type.replace('_', ' ')}\n(room {room.id})", ha="center",
+                va="center", fontsize=9, color="#555555", alpha=0.8)
+    aabbs = geom_world_aabbs(model)
+    for i, name in enumerate(geom_names(model)):
+        if name.startswith("wall_") and aabbs[i, 0, 2] < 1.0:
+            lo, hi = aabbs[i]
+            ax.add_patch(Rectangle((lo[0], lo[1]), hi[0] - lo[0], hi[1] - lo[1], fc="#333333"))
+    cmap = plt.get_cmap("tab20")
+    cats = sorted({o.category for o in meta.objects})
+    for obj in meta.objects:
+        x0, y0 = obj.aabb_min[0], obj.aabb_min[1]
+        x1, y1 = obj.aabb_max[0], obj.aabb_max[1]
+        col = cmap(cats.index(obj.category) % 20)
+        target = obj.category in TARGETS
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fc=col, ec="black" if target else col,
+                               lw=1.2 if target else 0.5,
+                               alpha=0.35 if obj.category == "rug" else 0.9))
+        ax.text(0.5 * (x0 + x1), 0.5 * (y0 + y1), f"{obj.category}\n#{obj.instance_id}",
+                ha="center", va="center", fontsize=5.5,
+                fontweight="bold" if target else "normal")
+    ax.set_xlim(meta.bounds_min[0] - 0.3, meta.bounds_max[0] + 0.3)
+    ax.set_ylim(meta.bounds_min[1] - 0.3, meta.bounds_max[1] + 0.3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{xml_path.name}: {len(meta.rooms)} rooms, {len(meta.objects)} objects")
+    fig.tight_layout()
+    out_png = Path(out_png)
+    out_png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out_png)
+    plt.close(fig)
+    return out_png
+
+
+def room_views(model: object, meta: SceneMetadata, per_room: int = 2,
+               rng: np.random.Generator | None = None) -> list[View]:
+    """Good egocentric views per room: navigable spots looking at as many objects as possible."""
+    from objnav_mj.scenes.validate import CELL, NavGrid
+
+    rng = rng or np.random.default_rng(0)
+    grid = NavGrid(model, meta)  # type: ignore[arg-type]
+    views: list[View] = []
+    half_fov = math.radians(HFOV_DEG) / 2
+    for room in meta.rooms:
+        cand = np.argwhere(grid.room_masks[room.id] & grid.main)
+        if len(cand) == 0:
+            continue
+        objs = [o for o in meta.objects if o.room_id == room.id and o.category != "rug"]
+        centres = np.array([[(o.aabb_min[0] + o.aabb_max[0]) / 2,
+                             (o.aabb_min[1] + o.aabb_max[1]) / 2] for o in objs]).reshape(-1, 2)
+        weights = np.array([3.0 if o.category in TARGETS else 1.0 for o in objs])
+        scored: list[tuple[float, View]] = []
+        for idx in rng.choice(len(cand), size=min(40, len(cand)), replace=False):
+            r, c = cand[idx]
+            x = grid.origin[0] + (c + 0.5) * CELL
+            y = grid.origin[1] + (r + 0.5) * CELL
+            for k in range(12):
+                heading = k * math.pi / 6
+                if len(centres):
+                    d = centres - np.array([x, y])
+                    dist = np.hypot(d[:, 0], d[:, 1])
+                    ang = np.abs((np.arctan2(d[:, 1], d[:, 0]) - heading + np.pi) % (2 * np.pi)
+                                 - np.pi)
+                    seen = (ang < half_fov * 0.85) & (dist > 0.8) & (dist < 5.0)
+                    score = float((weights * seen).sum() + 0.05 * dist[seen].sum())
+                else:
+                    score = 0.0
+                scored.append((score, View(room.id, room.type, float(x), float(y), heading)))
+        scored.sort(key=lambda sv: -sv[0])
+        chosen: list[View] = []
+        for _, v in scored:
+            if all(math.hypot(v.x - u.x, v.y - u.y) > 0.8 or abs(v.heading - u.heading) > 1.0
+                   for u in chosen):
+                chosen.append(v)
+            if len(chosen) >= per_room:
+                break
+        views += chosen
+    return views
+
+
+class EgoRenderer:
+    """Renders egocentric RGB frames of one model with the agent's camera geometry."""
+
+    def __init__(self, model: object, width: int = WIDTH, height: int = HEIGHT) -> None:
+        from objnav_mj.gl import select_gl_backend
+
+        select_gl_backend()
+        import mujoco
+
+        self.model = model
+        model.vis.global_.fovy = vertical_fov_deg(HFOV_DEG, width, height)  # type: ignore[attr-defined]
+        self.data = mujoco.MjData(model)
+        mujoco.mj_forward(model, self.data)
+        self.renderer = mujoco.Renderer(model, height=height, width=width)
+        self.camera = mujoco.MjvCamera()
+        self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.camera.distance = 1.0
+        self.camera.elevation = 0.0
+
+    def render(self, x: float, y: float, heading: float) -> np.ndarray:
+        """HxWx3 uint8 frame from (x, y, 0.88) looking along `heading`."""
+        self.camera.lookat[:] = [x + math.cos(heading), y + math.sin(heading), CAMERA_HEIGHT]
+        self.camera.azimuth = math.degrees(heading)
+        self.renderer.update_scene(self.data, camera=self.camera)
+        return self.renderer.render().copy()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
+def render_ego_views(xml_path: Path, out_png: Path, per_room: int = 1) -> Path:
+    """A labelled grid of egocentric frames, `per_room` per room, written as one PNG."""
+    from PIL import Image, ImageDraw
+
+    from objnav_mj.scenes.validate import load_model
+
+    xml_path = Path(xml_path)
+    model = load_model(xml_path)
+    meta = load_metadata(metadata_path_for(xml_path))
+    views = room_views(model, meta, per_room)
+    ego = EgoRenderer(model)
+    frames = []
+    for v in views:
+        img = Image.fromarray(ego.render(v.x, v.y, v.heading))
+        ImageDraw.Draw(img).text((8, 6), f"room {v.room_id}: {v.room_type}", fill=(255, 255, 0))
+        frames.append(img)
+    ego.close()
+    cols = min(4, max(1, len(frames)))
+    rows = max(1, math.ceil(len(frames) / cols))
+    sheet = Image.new("RGB", (cols * WIDTH, rows * HEIGHT), (0, 0, 0))
+    for i, f in enumerate(frames):
+        sheet.paste(f, ((i % cols) * WIDTH, (i // cols) * HEIGHT))
+    out_png = Path(out_png)
+    out_png.parent.mkdir(parents=True, exist_ok=True)
+    sheet.save(out_png)
+    return out_png

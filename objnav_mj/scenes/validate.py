@@ -1,0 +1,216 @@
+"""Scene validation: compiles, rooms connected for the agent, objects reachable, no overlaps.
+
+Works from the compiled MuJoCo model and the metadata only (not from the generator's internals),
+so it checks bring-your-own scenes too. Obstacles are the world bounding boxes of every
+collidable geom except `floor_*` / `ceiling_*` that reaches into the agent's height band,
+rasterised at 5 cm; the agent's centre may go where the distance to obstacles and to the
+outside of the rooms exceeds its radius.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from scipy import ndimage
+from skimage.draw import polygon as draw_polygon
+
+from objnav_mj.scenes.metadata import (
+    SceneFileError,
+    SceneMetadata,
+    load_metadata,
+    metadata_path_for,
+    parse_object_geom_name,
+)
+
+CELL = 0.05
+AGENT_RADIUS = 0.18
+AGENT_HEIGHT = 0.88
+OBSTACLE_Z_MIN = 0.05  # geoms entirely below this (rugs, floors) never block
+APPROACH_DIST = 0.6
+OVERLAP_TOL = 0.005  # boxes may touch (a TV standing on its stand) but not interpenetrate
+
+
+@dataclass
+class ValidationReport:
+    """Problems found in one scene (empty = valid) and its per-category object counts."""
+
+    path: str
+    problems: list[str] = field(default_factory=list)
+    category_counts: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+def load_model(xml_path: Path) -> mujoco.MjModel:
+    """Compile a scene MJCF, turning MuJoCo's parse errors into SceneFileError naming the file."""
+    xml_path = Path(xml_path)
+    if not xml_path.is_file():
+        raise SceneFileError(f"{xml_path}: scene file not found")
+    try:
+        return mujoco.MjModel.from_xml_path(str(xml_path))
+    except ValueError as exc:
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else "unknown error"
+        raise SceneFileError(
+            f"{xml_path}: cannot load MJCF (truncated or corrupt?): {msg}"
+        ) from exc
+
+
+def geom_world_aabbs(model: mujoco.MjModel) -> np.ndarray:
+    """(ngeom, 2, 3) world-frame axis-aligned bounding boxes (lo, hi) of every geom."""
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    centre_local = model.geom_aabb[:, :3]
+    half_local = model.geom_aabb[:, 3:]
+    rot = data.geom_xmat.reshape(-1, 3, 3)
+    centre = data.geom_xpos + np.einsum("nij,nj->ni", rot, centre_local)
+    half = np.einsum("nij,nj->ni", np.abs(rot), half_local)
+    return np.stack([centre - half, centre + half], axis=1)
+
+
+def geom_names(model: mujoco.MjModel) -> list[str]:
+    return [model.geom(i).name for i in range(model.ngeom)]
+
+
+class NavGrid:
+    """Free floor of a scene at 5 cm: inside a room polygon and clear of obstacle footprints."""
+
+    def __init__(self, model: mujoco.MjModel, meta: SceneMetadata) -> None:
+        self.origin = np.array(meta.bounds_min, dtype=float) - 0.5
+        size = np.array(meta.bounds_max, dtype=float) + 0.5 - self.origin
+        self.shape = (int(np.ceil(size[1] / CELL)), int(np.ceil(size[0] / CELL)))
+        self.room_masks: dict[int, np.ndarray] = {}
+        inside = np.zeros(self.shape, dtype=bool)
+        for room in meta.rooms:
+            pts = np.array(room.polygon, dtype=float)
+            rows = (pts[:, 1] - self.origin[1]) / CELL
+            cols = (pts[:, 0] - self.origin[0]) / CELL
+            rr, cc = draw_polygon(rows, cols, self.shape)
+            mask = np.zeros(self.shape, dtype=bool)
+            mask[rr, cc] = True
+            self.room_masks[room.id] = mask
+            inside |= mask
+        names = geom_names(model)
+        aabbs = geom_world_aabbs(model)
+        self.occupied = ~inside
+        for i, name in enumerate(names):
+            if name.startswith(("floor_", "ceiling_")):
+                continue
+            if model.geom_contype[i] == 0 and model.geom_conaffinity[i] == 0:
+                continue
+            lo, hi = aabbs[i]
+            if hi[2] < OBSTACLE_Z_MIN or lo[2] > AGENT_HEIGHT:
+                continue
+            self.occupied[self.slices(lo[0], lo[1], hi[0], hi[1])] = True
+        free = ~self.occupied
+        dist = ndimage.distance_transform_edt(free) * CELL
+        self.navigable = dist > AGENT_RADIUS
+        labels, n = ndimage.label(self.navigable)
+        sizes = np.bincount(labels.ravel(), minlength=n + 1)
+        sizes[0] = 0
+        self.main = labels == int(np.argmax(sizes)) if n else np.zeros(self.shape, dtype=bool)
+
+    def slices(self, x0: float, y0: float, x1: float, y1: float,
+               grow: float = 0.0) -> tuple[slice, slice]:
+        c0 = max(0, int(np.floor((x0 - grow - self.origin[0]) / CELL)))
+        c1 = min(self.shape[1], int(np.ceil((x1 + grow - self.origin[0]) / CELL)))
+        r0 = max(0, int(np.floor((y0 - grow - self.origin[1]) / CELL)))
+        r1 = min(self.shape[0], int(np.ceil((y1 + grow - self.origin[1]) / CELL)))
+        return slice(r0, max(r0, r1)), slice(c0, max(c0, c1))
+
+
+def validate_model(model: mujoco.MjModel, meta: SceneMetadata, label: str) -> ValidationReport:
+    """All checks on a compiled scene and its metadata."""
+    report = ValidationReport(label)
+    problems = report.problems
+    objects = meta.object_by_id()
+    categories = {o.category for o in meta.objects}
+    names = geom_names(model)
+    aabbs = geom_world_aabbs(model)
+    geoms_of: dict[int, list[int]] = {}
+    for i, name in enumerate(names):
+        parsed = parse_object_geom_name(name, categories)
+        if parsed is None:
+            continue
+        iid, cat = parsed
+        obj = objects.get(iid)
+        if obj is None:
+            problems.append(f"geom {name!r}: instance id {iid} is not in the metadata")
+            continue
+        if obj.category != cat:
+            problems.append(f"geom {name!r}: category {cat!r} but metadata says {obj.category!r}")
+        geoms_of.setdefault(iid, []).append(i)
+    for iid, obj in objects.items():
+        if iid not in geoms_of:
+            problems.append(f"object {iid} ({obj.category}): no geoms named obj{iid}_*")
+    report.category_counts = dict(sorted(Counter(o.category for o in meta.objects).items()))
+
+    grid = NavGrid(model, meta)
+    rooms = meta.room_by_id()
+    for rid, mask in grid.room_masks.items():
+        if not (mask & grid.main).any():
+            problems.append(f"room {rid} ({rooms[rid].type}) is not reachable for an agent of "
+                            f"radius {AGENT_RADIUS} m")
+    collidable = {
+        iid: [g for g in gs if model.geom_contype[g] or model.geom_conaffinity[g]]
+        for iid, gs in geoms_of.items()
+    }
+    for iid, gs in sorted(collidable.items()):
+        if not gs:
+            continue
+        lo = aabbs[gs, 0].min(axis=0)
+        hi = aabbs[gs, 1].max(axis=0)
+        if not grid.main[grid.slices(lo[0], lo[1], hi[0], hi[1], APPROACH_DIST)].any():
+            problems.append(f"object {iid} ({objects[iid].category}) is not approachable: no "
+                            f"reachable floor within {APPROACH_DIST} m")
+    # interpenetration between different objects, and between objects and walls
+    obj_geoms = [(iid, g) for iid, gs in sorted(collidable.items()) for g in gs]
+    if obj_geoms:
+        ids = np.array([iid for iid, _ in obj_geoms])
+        idx = np.array([g for _, g in obj_geoms])
+        box = aabbs[idx]
+        overlap = np.minimum(box[:, None, 1], box[None, :, 1]) - np.maximum(box[:, None, 0],
+                                                                           box[None, :, 0])
+        pen = (overlap > OVERLAP_TOL).all(axis=2) & (ids[:, None] < ids[None, :])
+        pairs = sorted({(int(ids[a]), int(ids[b])) for a, b in zip(*np.nonzero(pen), strict=True)})
+        for a, b in pairs:
+            problems.append(f"objects {a} ({objects[a].category}) and {b} "
+                            f"({objects[b].category}) interpenetrate")
+        walls = [i for i, n in enumerate(names) if n.startswith("wall_")]
+        if walls:
+            wbox = aabbs[walls]
+            ov = np.minimum(box[:, None, 1], wbox[None, :, 1]) - np.maximum(box[:, None, 0],
+                                                                            wbox[None, :, 0])
+            hit = (ov > OVERLAP_TOL).all(axis=2)
+            for a, w in sorted({(int(ids[a]), walls[w]) for a, w in zip(*np.nonzero(hit),
+                                                                          strict=True)}):
+                problems.append(f"object {a} ({objects[a].category}) intersects wall {names[w]!r}")
+    return report
+
+
+def validate_scene(xml_path: Path) -> ValidationReport:
+    """Validate one scene file and its sidecar metadata; problems name the file."""
+    xml_path = Path(xml_path)
+    try:
+        model = load_model(xml_path)
+        meta = load_metadata(metadata_path_for(xml_path))
+    except SceneFileError as exc:
+        return ValidationReport(str(xml_path), [str(exc)])
+    report = validate_model(model, meta, str(xml_path))
+    return report
+
+
+def validate_dir(directory: Path) -> list[ValidationReport]:
+    """Validate every house_*.xml (or any *.xml) under a directory."""
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise SceneFileError(f"{directory}: not a directory")
+    files = sorted(directory.glob("*.xml"))
+    if not files:
+        raise SceneFileError(f"{directory}: no scene .xml files")
+    return [validate_scene(p) for p in files]

@@ -1,0 +1,3 @@
+"""Version of the scene generator: bumped whenever the bytes it writes for a seed change."""
+
+GENERATOR_VERSION = "1.0.0"
