@@ -272,7 +272,8 @@ def _recommended(text: str) -> str | None:
     m = re.search(
         r"(?:best|most\s+logical|recommended|next)\s+(?:next\s+)?action[^.\n]{0,60}?"
         r"\b(?:is|would\s+be)\s+(?:to\s+)?([^.\n]{1,40})"
-        r"|\bshould\s+((?:go|move|turn|continue|rotate)[^.\n]{0,30})",
+        r"|\b(?:should|recommend(?:ed)?|suggest(?:ed)?)\s+(?:to\s+|that\s+the\s+robot\s+)?"
+        r"((?:go|move|turn|continu|rotat)\w*[^.\n]{0,30})",
         text,
         re.IGNORECASE,
     )
