@@ -1,0 +1,49 @@
+"""The paper's navigation agent: obstacle map, frontiers, VLM value map, planner, policy.
+
+Sees only `objnav_mj.types.Observation`; talks to a VLM only through
+`objnav_mj.vlm.client.VLMClient`.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from objnav_mj.agent.config import AgentConfig, DetectorConfig
+from objnav_mj.agent.detector import Detector, SemanticDetector
+from objnav_mj.agent.policy import Agent
+from objnav_mj.agent.records import StepRecord
+
+if TYPE_CHECKING:
+    from objnav_mj.vlm.base import VLMBackend
+
+__all__ = [
+    "Agent",
+    "AgentConfig",
+    "Detector",
+    "DetectorConfig",
+    "SemanticDetector",
+    "StepRecord",
+    "make_agent",
+]
+
+
+def make_agent(
+    config: AgentConfig, vlm: VLMBackend | None = None, detector: Detector | None = None
+) -> Agent:
+    """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it."""
+    client = None
+    if config.variant == "full":
+        if vlm is None:
+            raise ValueError(
+                "AgentConfig.variant 'full' needs a VLM backend (e.g. vlm.backend=prior); "
+                "variants 'frontier' and 'random' run without one"
+            )
+        from objnav_mj.vlm.client import VLMClient
+
+        client = VLMClient(
+            vlm,
+            prompt_level=config.prompt_level,
+            send_action_history=config.use_action_history,
+            send_map=config.use_map_image,
+        )
+    return Agent(config, client, detector or SemanticDetector(config.detector))

@@ -1,0 +1,134 @@
+"""Object detector interface and the default detector over the semantic sensor.
+
+The semantic sensor is perfect; the default detector makes it behave like a real one with a
+seeded noise model (docs/agent.md, Detector): misses that grow with distance and shrink with
+pixel area, look-alike confusions, and false positives. `noise=False` reports what the sensor
+sees.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from objnav_mj.agent.config import DetectorConfig
+from objnav_mj.types import Detection, Observation
+
+
+@runtime_checkable
+class Detector(Protocol):
+    """Observation -> detections (category, confidence, mask)."""
+
+    def detect(self, obs: Observation, rng: np.random.Generator) -> list[Detection]:
+        """Return this frame's detections."""
+        ...
+
+
+@dataclass(frozen=True)
+class DetectionInfo:
+    """A detection with the figures the policy, the VLM context and the records use."""
+
+    detection: Detection
+    pixel_area: int
+    distance: float  # median depth of the mask, metres; nan when no valid depth
+    region: str  # image third of the mask's centroid: left | center | right
+
+    @property
+    def category(self) -> str:
+        """The detected category."""
+        return self.detection.category
+
+    @property
+    def confidence(self) -> float:
+        """The detector's confidence."""
+        return self.detection.confidence
+
+    def to_dict(self) -> dict:
+        """JSON-able summary (no mask)."""
+        return {
+            "category": self.category,
+            "confidence": round(float(self.confidence), 4),
+            "pixel_area": int(self.pixel_area),
+            "distance": None if np.isnan(self.distance) else round(float(self.distance), 4),
+        }
+
+
+def miss_probability(distance: float, pixel_area: float, cfg: DetectorConfig) -> float:
+    """p_miss = clip(base + per_metre d + small_area A0 / (A0 + A), 0, miss_max)."""
+    d = 0.0 if not np.isfinite(distance) else float(distance)
+    p = cfg.miss_base + cfg.miss_per_metre * d
+    p += cfg.miss_small_area * cfg.miss_area_ref_px / (cfg.miss_area_ref_px + float(pixel_area))
+    return float(np.clip(p, 0.0, cfg.miss_max))
+
+
+class SemanticDetector:
+    """Default detector: instances of the semantic image, through the noise model."""
+
+    def __init__(self, config: DetectorConfig) -> None:
+        self.config = config
+
+    def detect(self, obs: Observation, rng: np.random.Generator) -> list[Detection]:
+        """One detection per visible instance that survives the noise model."""
+        cfg = self.config
+        s = cfg.stride
+        sem = obs.semantic[s // 2 :: s, s // 2 :: s]
+        ids, counts = np.unique(sem, return_counts=True)
+        depth_s = obs.depth[s // 2 :: s, s // 2 :: s]
+        out: list[Detection] = []
+        for inst, cnt in zip(ids.tolist(), counts.tolist(), strict=True):
+            if inst < 0:
+                continue
+            cat = obs.semantic_categories.get(int(inst))
+            if cat is None:
+                continue
+            area = cnt * s * s
+            if area < cfg.min_pixel_area:
+                continue
+            conf = 1.0
+            if cfg.noise:
+                d = depth_s[sem == inst]
+                d = d[d > 0]
+                dist = float(np.median(d)) if d.size else float("nan")
+                p_miss = miss_probability(dist, area, cfg)
+                if rng.random() < p_miss:
+                    continue
+                alts = cfg.confusion.get(cat)
+                if alts and rng.random() < cfg.confusion_prob:
+                    cat = alts[int(rng.integers(len(alts)))]
+                conf = float(np.clip((1.0 - p_miss) * rng.uniform(0.8, 1.0), 0.0, 1.0))
+            if conf < cfg.confidence_threshold:
+                continue
+            out.append(Detection(category=cat, confidence=conf, mask=obs.semantic == inst))
+        if cfg.noise and cfg.false_positive_categories and rng.random() < cfg.false_positive_rate:
+            out.append(self._false_positive(obs, rng))
+        return out
+
+    def _false_positive(self, obs: Observation, rng: np.random.Generator) -> Detection:
+        """A box of plausible size somewhere in the image, labelled with a random category."""
+        h, w = obs.depth.shape
+        bw = int(rng.integers(max(w // 16, 4), max(w // 5, 5)))
+        bh = int(rng.integers(max(h // 16, 4), max(h // 5, 5)))
+        x0 = int(rng.integers(0, max(w - bw, 1)))
+        y0 = int(rng.integers(0, max(h - bh, 1)))
+        mask = np.zeros((h, w), bool)
+        mask[y0 : y0 + bh, x0 : x0 + bw] = True
+        cats = self.config.false_positive_categories
+        cat = cats[int(rng.integers(len(cats)))]
+        conf = float(rng.uniform(self.config.confidence_threshold, 0.75))
+        return Detection(category=cat, confidence=conf, mask=mask)
+
+
+def describe(det: Detection, depth: np.ndarray, stride: int = 2) -> DetectionInfo:
+    """Pixel area, median depth and image third of a detection's mask."""
+    m = det.mask[stride // 2 :: stride, stride // 2 :: stride]
+    area = int(m.sum()) * stride * stride
+    d = depth[stride // 2 :: stride, stride // 2 :: stride][m]
+    d = d[d > 0]
+    dist = float(np.median(d)) if d.size else float("nan")
+    cols = np.flatnonzero(m.any(axis=0))
+    w = m.shape[1]
+    cx = float(cols.mean()) if cols.size else w / 2.0
+    region = "left" if cx < w / 3.0 else ("right" if cx >= 2.0 * w / 3.0 else "center")
+    return DetectionInfo(detection=det, pixel_area=area, distance=dist, region=region)

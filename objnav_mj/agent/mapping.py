@@ -1,0 +1,207 @@
+"""Obstacle map and explored area from depth, updated in a local window around the agent.
+
+The grid is pre-allocated (`map_size_m`, centred on the start) so a step touches only the
+window its depth image can reach: the per-step cost depends on the observation, not on the
+map or on how much of it is explored. See docs/agent.md, Map.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.geometry import GridFrame, camera_points, pixel_rays, to_agent_frame
+from objnav_mj.types import CameraIntrinsics
+
+
+@dataclass
+class FovPatch:
+    """Cells seen this step: `mask` (bool) covers rows r0.. and cols c0.. of the grid."""
+
+    r0: int
+    c0: int
+    mask: np.ndarray
+    agent_xy: tuple[float, float]
+    heading: float
+
+
+def disk(radius_cells: int) -> np.ndarray:
+    """A filled disk structuring element of the given radius (cells)."""
+    r = max(int(radius_cells), 0)
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+
+
+class ObstacleMap:
+    """Obstacle, explored and inflated (non-navigable) layers of the agent's grid."""
+
+    def __init__(self, config: AgentConfig) -> None:
+        self.config = config
+        self.frame = GridFrame.centred(config.map_size_m, config.cells_per_metre)
+        n = self.frame.size
+        self.obstacle = np.zeros((n, n), np.uint8)
+        self.explored = np.zeros((n, n), np.uint8)
+        self.inflated = np.zeros((n, n), np.uint8)
+        self.inflate_cells = int(math.ceil(config.agent_radius * config.cells_per_metre))
+        self._kernel = disk(self.inflate_cells)
+        self.bounds = [n, -1, n, -1]  # rmin, rmax, cmin, cmax of touched cells
+
+    # ------------------------------------------------------------------ update
+    def update(
+        self,
+        depth: np.ndarray,
+        intr: CameraIntrinsics,
+        camera_height: float,
+        gps: np.ndarray,
+        heading: float,
+    ) -> FovPatch:
+        """Add one depth frame taken at (gps, heading); return the cells it saw."""
+        cfg = self.config
+        stride = cfg.depth_stride
+        fwd, left, up, valid = camera_points(depth, intr, stride)
+        height = up + camera_height
+        band = valid & (height >= cfg.obstacle_min_height) & (height <= cfg.obstacle_max_height)
+        # obstacles
+        x, y = to_agent_frame(fwd[band], left[band], gps, heading)
+        rows, cols = self.frame.to_cell(x, y)
+        keep = self.frame.inside(rows, cols)
+        self.obstacle[rows[keep], cols[keep]] = 1
+        self.explored[rows[keep], cols[keep]] = 1
+        # free range per image column: up to the first obstacle-band point, with occlusion
+        left_slope, _, _ = pixel_rays(intr, stride)
+        scale = np.sqrt(1.0 + left_slope.astype(np.float64) ** 2)
+        hrange = np.where(band, fwd, np.inf).min(axis=0) * scale
+        col_range = np.where(np.isfinite(hrange), hrange, cfg.explore_range_m)
+        col_range = np.minimum(col_range, cfg.explore_range_m)
+        # a column with nothing valid, or whose lowest pixel is invalid, has something nearer
+        # than min_depth in front of it (the floor is always in range at the bottom row)
+        blind = ~valid.any(axis=0) | ~valid[-1, :]
+        col_range = np.where(blind, 0.0, col_range)
+        az = heading + np.arctan(left_slope.astype(np.float64))
+        ex = gps[0] + col_range * np.cos(az)
+        ey = gps[1] + col_range * np.sin(az)
+        # local window around the agent, big enough for every back-projected point
+        reach = intr.max_depth / math.cos(min(intr.hfov / 2.0, 1.4)) + 0.2
+        half = int(math.ceil(reach * self.frame.cells_per_metre)) + self.inflate_cells + 2
+        ar, ac = self.frame.to_cell(gps[0], gps[1])
+        ar, ac = int(ar), int(ac)
+        r0, c0 = ar - half, ac - half
+        r1, c1 = ar + half + 1, ac + half + 1
+        r0c, c0c = max(r0, 0), max(c0, 0)
+        r1c, c1c = min(r1, self.frame.size), min(c1, self.frame.size)
+        fan = np.zeros((r1c - r0c, c1c - c0c), np.uint8)
+        prow, pcol = self.frame.to_cell(
+            np.concatenate([[gps[0]], ex]), np.concatenate([[gps[1]], ey])
+        )
+        poly = np.stack([pcol - c0c, prow - r0c], axis=1).astype(np.int32)
+        cv2.fillPoly(fan, [poly], 1)
+        self.explored[r0c:r1c, c0c:c1c] |= fan
+        self._refresh_inflated(r0c, r1c, c0c, c1c)
+        self._grow_bounds(r0c, r1c, c0c, c1c, fan, keep, rows, cols)
+        return FovPatch(
+            r0=r0c,
+            c0=c0c,
+            mask=fan.astype(bool),
+            agent_xy=(float(gps[0]), float(gps[1])),
+            heading=float(heading),
+        )
+
+    def mark_blocked(self, gps: np.ndarray, heading: float, ahead_m: float) -> None:
+        """A forward step was blocked: put a small obstacle just ahead of the agent."""
+        cfg = self.config
+        d = cfg.agent_radius + 0.05
+        xs, ys = [], []
+        for lateral in np.linspace(-cfg.agent_radius, cfg.agent_radius, 5):
+            xs.append(gps[0] + d * math.cos(heading) - lateral * math.sin(heading))
+            ys.append(gps[1] + d * math.sin(heading) + lateral * math.cos(heading))
+        rows, cols = self.frame.to_cell(np.array(xs), np.array(ys))
+        keep = self.frame.inside(rows, cols)
+        self.obstacle[rows[keep], cols[keep]] = 1
+        self.explored[rows[keep], cols[keep]] = 1
+        if keep.any():
+            m = self.inflate_cells + 2
+            self._refresh_inflated(
+                max(int(rows.min()) - m, 0),
+                min(int(rows.max()) + m + 1, self.frame.size),
+                max(int(cols.min()) - m, 0),
+                min(int(cols.max()) + m + 1, self.frame.size),
+            )
+
+    def _refresh_inflated(self, r0: int, r1: int, c0: int, c1: int) -> None:
+        """Recompute the inflated layer inside [r0:r1, c0:c1] (reads a margin around it)."""
+        k = self.inflate_cells
+        n = self.frame.size
+        R0, C0 = max(r0 - k, 0), max(c0 - k, 0)
+        R1, C1 = min(r1 + k, n), min(c1 + k, n)
+        dil = cv2.dilate(self.obstacle[R0:R1, C0:C1], self._kernel)
+        self.inflated[r0:r1, c0:c1] = dil[r0 - R0 : r1 - R0, c0 - C0 : c1 - C0]
+
+    def _grow_bounds(
+        self,
+        r0: int,
+        r1: int,
+        c0: int,
+        c1: int,
+        fan: np.ndarray,
+        keep: np.ndarray,
+        rows: np.ndarray,
+        cols: np.ndarray,
+    ) -> None:
+        nz_r = np.flatnonzero(fan.any(axis=1))
+        nz_c = np.flatnonzero(fan.any(axis=0))
+        b = self.bounds
+        if nz_r.size:
+            b[0] = min(b[0], r0 + int(nz_r[0]))
+            b[1] = max(b[1], r0 + int(nz_r[-1]))
+            b[2] = min(b[2], c0 + int(nz_c[0]))
+            b[3] = max(b[3], c0 + int(nz_c[-1]))
+        if keep.any():
+            b[0] = min(b[0], int(rows[keep].min()))
+            b[1] = max(b[1], int(rows[keep].max()))
+            b[2] = min(b[2], int(cols[keep].min()))
+            b[3] = max(b[3], int(cols[keep].max()))
+
+    # ------------------------------------------------------------------ queries
+    def navigable(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
+        """Explored, not within agent_radius of an obstacle (bool), for a window."""
+        return (self.explored[r0:r1, c0:c1] > 0) & (self.inflated[r0:r1, c0:c1] == 0)
+
+    def is_free_ahead(self, gps: np.ndarray, heading: float, distance: float) -> bool:
+        """True when the cells swept by a straight move of `distance` are not inflated."""
+        n = max(int(distance * self.frame.cells_per_metre) + 1, 2)
+        t = np.linspace(0.05, distance, n)
+        rows, cols = self.frame.to_cell(
+            gps[0] + t * math.cos(heading), gps[1] + t * math.sin(heading)
+        )
+        keep = self.frame.inside(rows, cols)
+        if not keep.all():
+            return False
+        return not bool(self.inflated[rows, cols].any() or self.obstacle[rows, cols].any())
+
+    def semantic_grid(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
+        """uint8 window: 0 unknown, 1 free (explored), 2 obstacle (PerceptionContext)."""
+        n = self.frame.size
+        out = np.zeros((r1 - r0, c1 - c0), np.uint8)
+        R0, C0, R1, C1 = max(r0, 0), max(c0, 0), min(r1, n), min(c1, n)
+        if R1 <= R0 or C1 <= C0:
+            return out
+        sub = self.explored[R0:R1, C0:C1].copy()
+        sub[self.obstacle[R0:R1, C0:C1] > 0] = 2
+        out[R0 - r0 : R1 - r0, C0 - c0 : C1 - c0] = sub
+        return out
+
+    def explored_bounds(self, margin: int = 4) -> tuple[int, int, int, int]:
+        """(r0, r1, c0, c1) of everything touched so far, with a margin; whole map if none."""
+        b = self.bounds
+        n = self.frame.size
+        if b[1] < 0:
+            return 0, n, 0, n
+        return (
+            max(b[0] - margin, 0),
+            min(b[1] + margin + 1, n),
+            max(b[2] - margin, 0),
+            min(b[3] + margin + 1, n),
+        )

@@ -1,0 +1,159 @@
+"""Low-level control on the agent's own navigable map (replaces the paper's VER policy).
+
+A fixed-size planning window around the agent is pooled to `plan_cell_m` cells; scikit-image's
+MCP_Geometric (Dijkstra on the grid) gives geodesic distances from the agent to every cell and
+a traceback path to the chosen waypoint, which `next_action` turns into discrete actions.
+The window's size is fixed, so planning cost does not grow with the explored area.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from skimage.graph import MCP_Geometric
+
+from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.frontiers import Frontier, choose_waypoint, frontier_mask, group_frontiers
+from objnav_mj.agent.geometry import wrap_angle
+from objnav_mj.agent.mapping import ObstacleMap
+from objnav_mj.types import Action
+
+
+@dataclass
+class PlanGrid:
+    """One planning snapshot: pooled grids of a window and the distance field from the agent."""
+
+    r0: int  # fine-grid row of the window's first row
+    c0: int
+    factor: int  # fine cells per planning cell
+    cell_m: float
+    origin_xy: tuple[float, float]  # agent-frame metres of the window's lower corner
+    navigable: np.ndarray  # bool, planning cells
+    unknown: np.ndarray  # bool
+    dist: np.ndarray  # metres from the agent; inf where unreachable
+    start: tuple[int, int]
+    mcp: MCP_Geometric
+
+    def to_cell(self, x: float, y: float) -> tuple[int, int]:
+        """Agent-frame metres -> planning cell (row, col)."""
+        return (
+            int(math.floor((y - self.origin_xy[1]) / self.cell_m)),
+            int(math.floor((x - self.origin_xy[0]) / self.cell_m)),
+        )
+
+    def to_xy(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Planning cells -> agent-frame metres of their centres."""
+        x = self.origin_xy[0] + (np.asarray(cols, dtype=np.float64) + 0.5) * self.cell_m
+        y = self.origin_xy[1] + (np.asarray(rows, dtype=np.float64) + 0.5) * self.cell_m
+        return x, y
+
+    def inside(self, r: int, c: int) -> bool:
+        """Whether (r, c) is a cell of this window."""
+        return 0 <= r < self.navigable.shape[0] and 0 <= c < self.navigable.shape[1]
+
+    def path_to(self, cell: tuple[int, int]) -> np.ndarray:
+        """(N, 2) agent-frame xy of the geodesic path from the agent to `cell` (inclusive)."""
+        pts = np.asarray(self.mcp.traceback(cell), dtype=np.int64)
+        x, y = self.to_xy(pts[:, 0], pts[:, 1])
+        return np.stack([x, y], axis=1)
+
+
+def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> PlanGrid:
+    """Pool the navigable map around the agent and run Dijkstra from the agent's cell."""
+    frame = omap.frame
+    f = max(int(round(config.plan_cell_m * frame.cells_per_metre)), 1)
+    half = int(config.plan_window_m * frame.cells_per_metre / (2 * f)) * f
+    ar, ac = frame.to_cell(gps[0], gps[1])
+    ar, ac = int(ar), int(ac)
+    n = frame.size
+    r0 = min(max(ar - half, 0), max(n - 2 * half, 0))
+    c0 = min(max(ac - half, 0), max(n - 2 * half, 0))
+    size = min(2 * half, n) // f * f
+    nav_f = omap.navigable(r0, r0 + size, c0, c0 + size)
+    unk_f = omap.explored[r0 : r0 + size, c0 : c0 + size] == 0
+    m = size // f
+    nav = nav_f.reshape(m, f, m, f).all(axis=(1, 3))
+    unknown = unk_f.reshape(m, f, m, f).any(axis=(1, 3))
+    sr, sc = (ar - r0) // f, (ac - c0) // f
+    # the agent's own cell and its neighbours are always usable (it stands there)
+    nav[max(sr - 1, 0) : sr + 2, max(sc - 1, 0) : sc + 2] = True
+    clearance = cv2.distanceTransform(nav.astype(np.uint8), cv2.DIST_L2, 3)
+    cost = np.where(nav, 1.0 + 2.0 * np.clip(1.0 - clearance / 3.0, 0.0, 1.0), np.inf)
+    mcp = MCP_Geometric(cost, fully_connected=True)
+    cum, _ = mcp.find_costs([(sr, sc)])
+    cell_m = f / frame.cells_per_metre
+    dist = np.where(np.isfinite(cum), cum * cell_m, np.inf)
+    ox = frame.origin_xy[0] + c0 / frame.cells_per_metre
+    oy = frame.origin_xy[1] + r0 / frame.cells_per_metre
+    return PlanGrid(
+        r0=r0,
+        c0=c0,
+        factor=f,
+        cell_m=cell_m,
+        origin_xy=(ox, oy),
+        navigable=nav,
+        unknown=unknown,
+        dist=dist,
+        start=(sr, sc),
+        mcp=mcp,
+    )
+
+
+def find_frontiers(grid: PlanGrid, min_cells_fine: int) -> list[Frontier]:
+    """Frontiers of the window, each with a reachable waypoint and its geodesic distance."""
+    mask = frontier_mask(grid.navigable, grid.unknown)
+    min_cells = max(int(math.ceil(min_cells_fine / grid.factor)), 1)
+    reachable = np.isfinite(grid.dist)
+    out = []
+    for f in group_frontiers(mask, min_cells):
+        wp = choose_waypoint(f, reachable)
+        if wp is None:
+            continue
+        f.waypoint = wp
+        x, y = grid.to_xy(np.array(wp[0]), np.array(wp[1]))
+        f.xy = (float(x), float(y))
+        f.distance = float(grid.dist[wp])
+        out.append(f)
+    return out
+
+
+def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
+    """The fine value map averaged onto the planning window's cells."""
+    f = grid.factor
+    m = grid.navigable.shape[0]
+    sub = value[grid.r0 : grid.r0 + m * f, grid.c0 : grid.c0 + m * f]
+    return sub.reshape(m, f, m, f).mean(axis=(1, 3))
+
+
+def next_action(
+    path: np.ndarray, gps: np.ndarray, heading: float, config: AgentConfig
+) -> tuple[Action, int]:
+    """Pure pursuit on a path: turn towards the look-ahead point, else step forward.
+
+    Returns the action and the index of the path point nearest the agent.
+    """
+    d = np.hypot(path[:, 0] - gps[0], path[:, 1] - gps[1])
+    i = int(np.argmin(d))
+    ahead = np.flatnonzero((np.arange(path.shape[0]) > i) & (d >= config.lookahead_m))
+    j = int(ahead[0]) if ahead.size else path.shape[0] - 1
+    tx, ty = path[j]
+    if math.hypot(tx - gps[0], ty - gps[1]) < 1e-6:
+        return Action.MOVE_FORWARD, i
+    err = float(wrap_angle(math.atan2(ty - gps[1], tx - gps[0]) - heading))
+    if abs(err) > math.radians(config.turn_threshold_deg):
+        return (Action.TURN_LEFT if err > 0 else Action.TURN_RIGHT), i
+    return Action.MOVE_FORWARD, i
+
+
+def turn_towards(target_xy: tuple[float, float], gps: np.ndarray, heading: float) -> Action:
+    """The turn that reduces the bearing error to a point."""
+    err = float(wrap_angle(math.atan2(target_xy[1] - gps[1], target_xy[0] - gps[0]) - heading))
+    return Action.TURN_LEFT if err > 0 else Action.TURN_RIGHT
+
+
+def bearing_error(target_xy: tuple[float, float], gps: np.ndarray, heading: float) -> float:
+    """Signed angle (radians) from the heading to the direction of a point."""
+    return float(wrap_angle(math.atan2(target_xy[1] - gps[1], target_xy[0] - gps[0]) - heading))

@@ -1,0 +1,520 @@
+"""The navigation policy: initialisation, exploration (Algorithm 1), goal navigation, backup.
+
+Modes: `init` (a 360 deg turn), `explore` (frontiers ranked by the VLM value map, or nearest
+frontier, or a random walk, by variant), `goal` (to the detected object's 3D point, STOP
+within `stop_radius_m` while it is in view) and `backup` (repeat the last successful action
+for a few steps when stuck, paper Section 4). See docs/agent.md.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections import deque
+from typing import Any
+
+import numpy as np
+
+from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.detector import DetectionInfo, Detector, describe
+from objnav_mj.agent.geometry import camera_points, to_agent_frame
+from objnav_mj.agent.mapping import FovPatch, ObstacleMap
+from objnav_mj.agent.planner import (
+    PlanGrid,
+    bearing_error,
+    build_plan_grid,
+    find_frontiers,
+    next_action,
+    pooled_values,
+    turn_towards,
+)
+from objnav_mj.agent.records import StepRecord
+from objnav_mj.agent.selection import is_blacklisted, query_value_map, select_waypoint
+from objnav_mj.agent.stuck import StuckDetector
+from objnav_mj.agent.value_map import ValueMap
+from objnav_mj.types import Action, CameraIntrinsics, Observation
+from objnav_mj.vlm.base import PerceptionContext, RegionDetection
+
+log = logging.getLogger(__name__)
+
+TURNS = (Action.TURN_LEFT, Action.TURN_RIGHT)
+CONTEXT_HALF_M = 8.0
+
+
+class Agent:
+    """One ObjectNav agent; `reset` per episode, then `act` per observation."""
+
+    def __init__(self, config: AgentConfig, client: Any | None, detector: Detector) -> None:
+        self.config = config
+        self.client = client
+        self.detector = detector
+        self.step_records: list[StepRecord] = []
+        self._ready = False
+
+    # ------------------------------------------------------------------ episode
+    def reset(
+        self, objectgoal: str, intrinsics: CameraIntrinsics, camera_height: float, seed: int
+    ) -> None:
+        """Start an episode: empty maps, V0 = 0.5 / C0 = 0, empty action history."""
+        cfg = self.config
+        self.goal = str(objectgoal)
+        self.intrinsics = intrinsics
+        self.camera_height = float(camera_height)
+        self.rng = np.random.default_rng(seed)
+        self.map = ObstacleMap(cfg)
+        self.values = ValueMap(cfg, self.map.frame)
+        self.stuck = StuckDetector(cfg)
+        self.history: deque[str] = deque(maxlen=max(cfg.action_history_len, 1))
+        self.step_records = []
+        if self.client is not None:
+            self.client.reset()
+        self.step = 0
+        self.mode = "init"
+        self.init_left = int(math.ceil(360.0 / cfg.turn_angle_deg))
+        self.prev_action: Action | None = None
+        self.prev_pose: tuple[np.ndarray, float] | None = None
+        self.last_success: Action | None = None
+        self.backup_queue: list[Action] = []
+        self.path: np.ndarray | None = None
+        self.waypoint: tuple[float, float] | None = None
+        self.waypoint_value: float | None = None
+        self.num_frontiers = 0
+        self.since_plan = 0
+        self.force_replan = True
+        self.blacklist: list[tuple[float, float]] = []
+        self.blacklist_cleared = False
+        self.random_turns = 0
+        self.random_dir = Action.TURN_LEFT
+        # goal memory
+        self.goal_xy: tuple[float, float] | None = None
+        self.goal_confirm = 0
+        self.goal_vlm_agree = False
+        self.goal_missing = 0
+        self.goal_steps = 0
+        self.goal_near_miss = 0
+        self.goal_blacklist: list[tuple[float, float]] = []
+        self.goal_in_view = False
+        self.compute_ms: list[float] = []
+        self._ready = True
+
+    # ------------------------------------------------------------------ step
+    def act(self, obs: Observation) -> Action:
+        """Map, detect, ask the VLM, decide; returns the next discrete action."""
+        if not self._ready:
+            raise RuntimeError("Agent.act called before Agent.reset")
+        t0 = time.perf_counter()
+        cfg = self.config
+        gps = np.asarray(obs.gps, dtype=np.float64).reshape(2)
+        heading = float(np.asarray(obs.compass).reshape(-1)[0])
+        blocked = self._judge_last_action(gps)
+        self.stuck.observe(self.step, gps, blocked)
+        patch = self.map.update(obs.depth, self.intrinsics, self.camera_height, gps, heading)
+        dets = [describe(d, obs.depth) for d in self.detector.detect(obs, self.rng)]
+        vlm_s, exchange_id, vlm_found = 0.0, None, None
+        if self.client is not None and self.step % cfg.vlm_every_n_steps == 0:
+            tv = time.perf_counter()
+            parsed, record = self.client.ask(obs.rgb, self._context(dets, gps, heading))
+            vlm_s = time.perf_counter() - tv
+            exchange_id = record.get(
+                "exchange_id", record.get("id", len(self.client.exchanges) - 1)
+            )
+            vlm_found = parsed.found
+            self.values.update(patch, parsed.scores, self.intrinsics.hfov, self.map.explored)
+        self._update_goal_memory(dets, obs, gps, heading, vlm_found)
+        stuck_reason = None
+        action = self._decide(gps, heading, blocked, patch)
+        if isinstance(action, tuple):
+            action, stuck_reason = action
+        self._finish(action, gps, heading)
+        ms = (time.perf_counter() - t0 - vlm_s) * 1000.0
+        self.compute_ms.append(ms)
+        self.step_records.append(
+            StepRecord(
+                step=self.step - 1,
+                gps=(float(gps[0]), float(gps[1])),
+                compass=heading,
+                action=action.name,
+                mode=self._record_mode,
+                waypoint=self.goal_xy if self._record_mode == "goal" else self.waypoint,
+                waypoint_value=None if self._record_mode == "goal" else self.waypoint_value,
+                num_frontiers=self.num_frontiers,
+                vlm_exchange_id=exchange_id,
+                detections=[d.to_dict() for d in dets],
+                stuck=stuck_reason is not None,
+                stuck_reason=stuck_reason,
+                compute_ms=ms,
+            )
+        )
+        return action
+
+    def _judge_last_action(self, gps: np.ndarray) -> bool:
+        """Was the last forward step blocked? Marks the blocking spot on the map."""
+        if self.prev_action is None or self.prev_pose is None:
+            return False
+        pgps, ph = self.prev_pose
+        if self.prev_action == Action.MOVE_FORWARD:
+            moved = float(np.hypot(*(gps - pgps)))
+            if moved < self.config.blocked_move_m:
+                self.map.mark_blocked(pgps, ph, self.config.forward_step)
+                self.force_replan = True
+                return True
+            self.last_success = Action.MOVE_FORWARD
+        elif self.prev_action in TURNS:
+            self.last_success = self.prev_action
+        return False
+
+    def _finish(self, action: Action, gps: np.ndarray, heading: float) -> None:
+        self.prev_action = action
+        self.prev_pose = (gps.copy(), heading)
+        self.history.append(action.name)
+        self.stuck.record_action(action)
+        self.step += 1
+
+    # ------------------------------------------------------------------ VLM
+    def _context(
+        self, dets: list[DetectionInfo], gps: np.ndarray, heading: float
+    ) -> PerceptionContext:
+        """What the agent perceived, for the VLM client (map crop, detections, history)."""
+        cfg = self.config
+        half = int(CONTEXT_HALF_M * self.map.frame.cells_per_metre)
+        ar, ac = self.map.frame.to_cell(gps[0], gps[1])
+        grid = self.map.semantic_grid(
+            int(ar) - half, int(ar) + half + 1, int(ac) - half, int(ac) + half + 1
+        )
+        return PerceptionContext(
+            target=self.goal,
+            detections=[
+                RegionDetection(
+                    category=d.category,
+                    region=d.region,
+                    pixel_area=d.pixel_area,
+                    distance=d.distance,
+                    confidence=d.confidence,
+                )
+                for d in dets
+            ],
+            obstacle_map=grid,
+            agent_cell=(half, half),
+            agent_heading=heading,
+            cells_per_metre=self.map.frame.cells_per_metre,
+            action_history=list(self.history)[-cfg.action_history_len :]
+            if cfg.use_action_history and cfg.action_history_len > 0
+            else [],
+            step=self.step,
+        )
+
+    # ------------------------------------------------------------------ goal memory
+    def _object_point(self, det: DetectionInfo, obs: Observation, gps: np.ndarray, heading: float):
+        """Agent-frame (surface point, centre) of a detection from its mask and depth."""
+        s = self.config.depth_stride
+        fwd, left, _, valid = camera_points(obs.depth, self.intrinsics, s)
+        m = det.detection.mask[s // 2 :: s, s // 2 :: s] & valid
+        if m.sum() < 2:
+            s = 1
+            fwd, left, _, valid = camera_points(obs.depth, self.intrinsics, 1)
+            m = det.detection.mask & valid
+            if not m.any():
+                return None
+        x, y = to_agent_frame(fwd[m], left[m], gps, heading)
+        d = np.hypot(x - gps[0], y - gps[1])
+        k = int(np.argsort(d)[max(int(0.1 * d.size) - 1, 0)])
+        return (float(x[k]), float(y[k])), (float(np.median(x)), float(np.median(y)))
+
+    def _update_goal_memory(
+        self,
+        dets: list[DetectionInfo],
+        obs: Observation,
+        gps: np.ndarray,
+        heading: float,
+        vlm_found: bool | None,
+    ) -> None:
+        cfg = self.config
+        thr = cfg.detector.confidence_threshold
+        best = None
+        for d in sorted(
+            (d for d in dets if d.category == self.goal and d.confidence >= thr),
+            key=lambda d: -d.pixel_area,
+        ):
+            pts = self._object_point(d, obs, gps, heading)
+            if pts is None or is_blacklisted(pts[0], self.goal_blacklist, 1.0):
+                continue
+            if self.mode == "goal" and self.goal_xy is not None:
+                if math.dist(pts[0], self.goal_xy) > 1.5:
+                    continue
+            best = pts
+            break
+        self.goal_in_view = best is not None
+        if best is None:
+            self.goal_missing += 1
+            if self.mode != "goal" and self.goal_missing >= 3:
+                self.goal_confirm = 0
+                self.goal_vlm_agree = False
+            return
+        self.goal_missing = 0
+        if self.goal_xy is not None and math.dist(best[0], self.goal_xy) < 1.0:
+            self.goal_confirm += 1
+        elif self.mode != "goal":
+            self.goal_confirm = 1
+            self.goal_vlm_agree = False
+        if vlm_found:
+            self.goal_vlm_agree = True
+        moved = self.goal_xy is None or math.dist(best[0], self.goal_xy) > 0.3
+        self.goal_xy = best[0]
+        if moved and self.mode == "goal":
+            self.force_replan = True
+
+    def _goal_triggered(self) -> bool:
+        cfg = self.config
+        if self.goal_xy is None or self.goal_confirm < cfg.goal_confirm_frames:
+            return False
+        if self.client is not None and cfg.goal_require_vlm:
+            return self.goal_vlm_agree
+        return True
+
+    def _give_up_goal(self) -> None:
+        if self.goal_xy is not None:
+            self.goal_blacklist.append(self.goal_xy)
+        self.goal_xy = None
+        self.goal_confirm = 0
+        self.goal_vlm_agree = False
+        self.mode = "explore"
+        self.path = None
+        self.force_replan = True
+
+    # ------------------------------------------------------------------ decisions
+    def _decide(self, gps: np.ndarray, heading: float, blocked: bool, patch: FovPatch):
+        cfg = self.config
+        if self.mode != "goal" and self._goal_triggered():
+            self.mode = "goal"
+            self.goal_steps = 0
+            self.goal_near_miss = 0
+            self.path = None
+            self.force_replan = True
+        if self.mode == "goal":
+            self._record_mode = "goal"
+            a = self._goal_action(gps, heading)
+            if a is not None:
+                return a
+        if self.mode == "init":
+            self._record_mode = "init"
+            if self.init_left > 0:
+                self.init_left -= 1
+                return Action.TURN_LEFT
+            self.mode = "explore"
+        if self.mode == "backup":
+            self._record_mode = "backup"
+            if self.backup_queue:
+                a = self.backup_queue.pop(0)
+                if a == Action.MOVE_FORWARD and not self.map.is_free_ahead(
+                    gps, heading, cfg.forward_step
+                ):
+                    a = self.random_dir
+                return a
+            self.mode = "explore"
+            self.force_replan = True
+        self._record_mode = "explore"
+        reason = self.stuck.check(self.step)
+        if reason is not None:
+            return self._start_backup(gps, heading, reason), reason
+        if cfg.variant == "random":
+            return self._random_action(gps, heading, blocked)
+        return self._explore_action(gps, heading)
+
+    def _start_backup(self, gps: np.ndarray, heading: float, reason: str) -> Action:
+        """Backup plan: repeat the last successful action for `backup_steps` steps."""
+        cfg = self.config
+        log.debug("stuck (%s) at step %d", reason, self.step)
+        if self.waypoint is not None:
+            self.blacklist.append(self.waypoint)
+        self.waypoint = None
+        self.path = None
+        self.force_replan = True
+        last = self.last_success or Action.TURN_LEFT
+        self.random_dir = TURNS[int(self.rng.integers(2))]
+        self.backup_queue = [last] * cfg.backup_steps
+        self.stuck.reset_window(self.step)
+        self.mode = "backup"
+        self._record_mode = "backup"
+        a = self.backup_queue.pop(0)
+        if a == Action.MOVE_FORWARD and not self.map.is_free_ahead(gps, heading, cfg.forward_step):
+            a = self.random_dir
+        return a
+
+    def _random_action(self, gps: np.ndarray, heading: float, blocked: bool) -> Action:
+        """Random walk with collision avoidance on the agent's own map."""
+        cfg = self.config
+        if self.random_turns > 0:
+            self.random_turns -= 1
+            return self.random_dir
+        ahead_free = self.map.is_free_ahead(gps, heading, 2 * cfg.forward_step)
+        if blocked or not ahead_free or self.rng.random() < cfg.random_turn_prob:
+            self.random_dir = TURNS[int(self.rng.integers(2))]
+            self.random_turns = int(self.rng.integers(0, 5))
+            return self.random_dir
+        return Action.MOVE_FORWARD
+
+    def _plan(self, gps: np.ndarray) -> PlanGrid:
+        self.since_plan = 0
+        self.force_replan = False
+        return build_plan_grid(self.map, gps, self.config)
+
+    def _select_frontier(self, gps: np.ndarray) -> None:
+        cfg = self.config
+        grid = self._plan(gps)
+        frontiers = find_frontiers(grid, cfg.min_frontier_cells)
+        frontiers = [
+            f for f in frontiers if not is_blacklisted(f.xy, self.blacklist, cfg.blacklist_radius_m)
+        ]
+        if cfg.variant == "full":
+            vals = pooled_values(grid, self.values.value)
+            r = int(round(cfg.frontier_query_radius_cells / grid.factor))
+            for f in frontiers:
+                f.value = query_value_map(f, vals, r)
+        self.num_frontiers = len(frontiers)
+        chosen = select_waypoint(frontiers, self.waypoint, cfg)
+        if chosen is None:
+            self.waypoint, self.waypoint_value, self.path = None, None, None
+            return
+        if self.waypoint is None or math.dist(chosen.xy, self.waypoint) > 0.5:
+            self.stuck.waypoint_changed(self.step, chosen.xy)
+        self.waypoint = chosen.xy
+        self.waypoint_value = float(chosen.value)
+        self.path = grid.path_to(chosen.waypoint)
+
+    def _path_blocked(self) -> bool:
+        """Has a newly seen obstacle landed on the next 2 m of the path?"""
+        if self.path is None or len(self.path) < 2:
+            return False
+        pts = self.path[3:20]
+        if pts.size == 0:
+            return False
+        rows, cols = self.map.frame.to_cell(pts[:, 0], pts[:, 1])
+        return bool(self.map.inflated[rows, cols].any())
+
+    def _explore_action(self, gps: np.ndarray, heading: float) -> Action:
+        cfg = self.config
+        self.since_plan += 1
+        reached = (
+            self.waypoint is not None and math.dist(gps, self.waypoint) < cfg.waypoint_reached_m
+        )
+        if reached:
+            self.blacklist.append(self.waypoint)
+        if (
+            self.path is None
+            or self.force_replan
+            or reached
+            or self.since_plan >= cfg.replan_every
+            or self._path_blocked()
+        ):
+            self._select_frontier(gps)
+            if self.waypoint is None and self.blacklist and not self.blacklist_cleared:
+                self.blacklist.clear()
+                self.blacklist_cleared = True
+                self._select_frontier(gps)
+        if self.waypoint is None or self.path is None:
+            return Action.STOP  # nothing left to explore
+        action, _ = next_action(self.path, gps, heading, cfg)
+        return action
+
+    def _goal_action(self, gps: np.ndarray, heading: float) -> Action | None:
+        """Approach the remembered object point; None hands control back to exploration."""
+        cfg = self.config
+        self.goal_steps += 1
+        if self.goal_xy is None or self.goal_steps > cfg.goal_give_up_steps:
+            self._give_up_goal()
+            return None
+        d = math.dist(gps, self.goal_xy)
+        if d <= cfg.stop_radius_m:
+            err = bearing_error(self.goal_xy, gps, heading)
+            if self.goal_in_view:
+                return Action.STOP
+            if abs(err) > math.radians(25.0):
+                return turn_towards(self.goal_xy, gps, heading)
+            self.goal_near_miss += 1
+            if self.goal_near_miss >= 3:
+                return Action.STOP
+            return Action.TURN_LEFT if self.goal_near_miss % 2 else Action.TURN_RIGHT
+        self.since_plan += 1
+        if (
+            self.path is None
+            or self.force_replan
+            or self.since_plan >= cfg.replan_every
+            or self._path_blocked()
+        ):
+            grid = self._plan(gps)
+            cell = self._approach_cell(grid)
+            if cell is None:
+                self._give_up_goal()
+                return None
+            self.path = grid.path_to(cell)
+        if len(self.path) <= 2 or math.dist(self.path[-1], gps) < 0.15:
+            if abs(bearing_error(self.goal_xy, gps, heading)) > math.radians(
+                cfg.turn_threshold_deg
+            ):
+                return turn_towards(self.goal_xy, gps, heading)
+            if self.map.is_free_ahead(gps, heading, cfg.forward_step):
+                return Action.MOVE_FORWARD
+            self._give_up_goal()
+            return None
+        action, _ = next_action(self.path, gps, heading, cfg)
+        return action
+
+    def _approach_cell(self, grid: PlanGrid) -> tuple[int, int] | None:
+        """Nearest (geodesic) reachable cell within the stop radius of the object point,
+        else the reachable cell closest to it."""
+        cfg = self.config
+        reach = np.isfinite(grid.dist)
+        if not reach.any():
+            return None
+        gr, gc = grid.to_cell(*self.goal_xy)
+        rad = int(math.ceil((cfg.stop_radius_m + 1.0) / grid.cell_m))
+        h, w = grid.dist.shape
+        r0, r1 = max(gr - rad, 0), min(gr + rad + 1, h)
+        c0, c1 = max(gc - rad, 0), min(gc + rad + 1, w)
+        if r0 < r1 and c0 < c1:
+            rr, cc = np.mgrid[r0:r1, c0:c1]
+            x, y = grid.to_xy(rr, cc)
+            e = np.hypot(x - self.goal_xy[0], y - self.goal_xy[1])
+            sub = grid.dist[r0:r1, c0:c1]
+            ok = np.isfinite(sub) & (e <= cfg.stop_radius_m - 0.15)
+            if ok.any():
+                i = np.argmin(np.where(ok, sub, np.inf))
+                return int(rr.ravel()[i]), int(cc.ravel()[i])
+        rr, cc = np.nonzero(reach)
+        x, y = grid.to_xy(rr, cc)
+        i = int(np.argmin(np.hypot(x - self.goal_xy[0], y - self.goal_xy[1])))
+        return int(rr[i]), int(cc[i])
+
+    # ------------------------------------------------------------------ outputs
+    @property
+    def exchanges(self) -> list[dict]:
+        """The VLM exchange log of this episode (JSON-able)."""
+        return list(self.client.exchanges) if self.client is not None else []
+
+    def stats(self) -> dict:
+        """VLM cost figures and the agent's own compute time for this episode."""
+        out = {"vlm_calls": 0, "vlm_latency_s": 0.0, "vlm_tokens": 0, "parse_failures": 0}
+        if self.client is not None:
+            s = dict(self.client.stats())
+            for k in out:
+                out[k] = s.get(k, out[k])
+        ms = getattr(self, "compute_ms", [])
+        out["agent_ms_median"] = float(np.median(ms)) if ms else 0.0
+        out["agent_ms_mean"] = float(np.mean(ms)) if ms else 0.0
+        return out
+
+    def map_snapshot(self) -> dict:
+        """The touched part of the maps (agent frame), for records and drawings."""
+        r0, r1, c0, c1 = self.map.explored_bounds()
+        f = self.map.frame
+        return {
+            "obstacle": self.map.obstacle[r0:r1, c0:c1].copy(),
+            "explored": self.map.explored[r0:r1, c0:c1].copy(),
+            "value": self.values.value[r0:r1, c0:c1].copy(),
+            "confidence": self.values.conf[r0:r1, c0:c1].copy(),
+            "origin_xy": np.array(
+                [f.origin_xy[0] + c0 / f.cells_per_metre, f.origin_xy[1] + r0 / f.cells_per_metre]
+            ),
+            "cells_per_metre": float(f.cells_per_metre),
+        }

@@ -1,0 +1,44 @@
+"""Per-step record of what the agent perceived and decided, handed to the runner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class StepRecord:
+    """One step: pose, mode, waypoint and its value, action, VLM exchange id, detections."""
+
+    step: int
+    gps: tuple[float, float]
+    compass: float
+    action: str
+    mode: str  # init | explore | goal | backup
+    waypoint: tuple[float, float] | None = None
+    waypoint_value: float | None = None
+    num_frontiers: int = 0
+    vlm_exchange_id: int | str | None = None
+    detections: list[dict] = field(default_factory=list)
+    stuck: bool = False
+    stuck_reason: str | None = None
+    compute_ms: float = 0.0  # agent work this step, VLM call excluded
+
+    def to_dict(self) -> dict:
+        """JSON-able dict (plain floats, lists, strings)."""
+        return {
+            "step": int(self.step),
+            "gps": [round(float(self.gps[0]), 4), round(float(self.gps[1]), 4)],
+            "compass": round(float(self.compass), 5),
+            "action": self.action,
+            "mode": self.mode,
+            "waypoint": None
+            if self.waypoint is None
+            else [round(float(self.waypoint[0]), 4), round(float(self.waypoint[1]), 4)],
+            "waypoint_value": None if self.waypoint_value is None else float(self.waypoint_value),
+            "num_frontiers": int(self.num_frontiers),
+            "vlm_exchange_id": self.vlm_exchange_id,
+            "detections": list(self.detections),
+            "stuck": bool(self.stuck),
+            "stuck_reason": self.stuck_reason,
+            "compute_ms": round(float(self.compute_ms), 3),
+        }

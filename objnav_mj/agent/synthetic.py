@@ -1,0 +1,166 @@
+"""A tiny box world with a ray-cast RGB-D-semantic camera, for agent tests and benchmarks.
+
+Not a simulator of the benchmark (that is `objnav_mj.sim`): it exists so the agent's mapping,
+planning and policy can be exercised on exact, hand-made geometry without MuJoCo.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from objnav_mj.types import Action, CameraIntrinsics, Observation
+
+
+@dataclass(frozen=True)
+class Box:
+    """Axis-aligned box in world metres; `category` None for walls."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+    z0: float = 0.0
+    z1: float = 2.5
+    category: str | None = None
+
+
+@dataclass
+class BoxWorld:
+    """Boxes, a camera and a disc-shaped agent that moves with Habitat's discrete actions."""
+
+    boxes: list[Box]
+    intrinsics: CameraIntrinsics
+    camera_height: float = 0.88
+    radius: float = 0.18
+    forward_step: float = 0.25
+    turn: float = math.radians(30.0)
+    pos: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    heading: float = 0.0
+    start: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        self.start = (float(self.pos[0]), float(self.pos[1]), float(self.heading))
+        intr = self.intrinsics
+        u = np.arange(intr.width, dtype=np.float64)
+        v = np.arange(intr.height, dtype=np.float64)
+        self._left = -(u - intr.cx) / intr.fx
+        self._up = -(v - intr.cy) / intr.fy
+
+    # ------------------------------------------------------------------ rendering
+    def render(self) -> tuple[np.ndarray, np.ndarray]:
+        """Planar depth (0 outside [min, max]) and instance ids (-1 none) at the pose."""
+        intr = self.intrinsics
+        h, w = intr.height, intr.width
+        left = np.broadcast_to(self._left[None, :], (h, w))
+        up = np.broadcast_to(self._up[:, None], (h, w))
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        dx = c - s * left  # world direction per unit forward distance
+        dy = s + c * left
+        dz = up
+        ox, oy, oz = float(self.pos[0]), float(self.pos[1]), self.camera_height
+        t = np.full((h, w), np.inf)
+        ids = np.full((h, w), -1, np.int32)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tf = np.where(dz < 0, -oz / dz, np.inf)  # floor z = 0
+            t = np.minimum(t, tf)
+            for i, b in enumerate(self.boxes):
+                tmin = np.zeros((h, w))
+                tmax = np.full((h, w), np.inf)
+                for o, d, lo, hi in (
+                    (ox, dx, b.x0, b.x1),
+                    (oy, dy, b.y0, b.y1),
+                    (oz, dz, b.z0, b.z1),
+                ):
+                    t1 = (lo - o) / d
+                    t2 = (hi - o) / d
+                    lo_t = np.where(
+                        d == 0, np.where((o >= lo) & (o <= hi), -np.inf, np.inf), np.minimum(t1, t2)
+                    )
+                    hi_t = np.where(
+                        d == 0, np.where((o >= lo) & (o <= hi), np.inf, -np.inf), np.maximum(t1, t2)
+                    )
+                    tmin = np.maximum(tmin, lo_t)
+                    tmax = np.minimum(tmax, hi_t)
+                hit = (tmax >= tmin) & (tmin > 1e-6) & (tmin < t)
+                t = np.where(hit, tmin, t)
+                ids = np.where(hit, i, ids)
+        depth = t.astype(np.float32)  # t is the forward (planar) distance by construction
+        out = (depth < intr.min_depth) | (depth > intr.max_depth) | ~np.isfinite(depth)
+        depth[out] = 0.0
+        return depth, ids
+
+    def observe(self, goal: str) -> Observation:
+        """The agent's observation at the current pose (start frame gps / compass)."""
+        depth, ids = self.render()
+        sem = np.where(ids >= 0, ids, -1).astype(np.int32)
+        cats = {i: b.category for i, b in enumerate(self.boxes) if b.category is not None}
+        sem = np.where(np.isin(sem, list(cats)), sem, -1).astype(np.int32)
+        sx, sy, sh = self.start
+        c, s = math.cos(-sh), math.sin(-sh)
+        rx, ry = self.pos[0] - sx, self.pos[1] - sy
+        gps = np.array([c * rx - s * ry, s * rx + c * ry], np.float32)
+        rgb = np.zeros((*depth.shape, 3), np.uint8)
+        rgb[..., 0] = np.clip(depth * 50, 0, 255).astype(np.uint8)
+        return Observation(
+            rgb=rgb,
+            depth=depth,
+            semantic=sem,
+            gps=gps,
+            compass=float((self.heading - sh + math.pi) % (2 * math.pi) - math.pi),
+            objectgoal=goal,
+            intrinsics=self.intrinsics,
+            camera_height=self.camera_height,
+            semantic_categories=cats,
+        )
+
+    # ------------------------------------------------------------------ motion
+    def collides(self, p: np.ndarray) -> bool:
+        """Does the agent's disc at p overlap a box that reaches into its height band?"""
+        for b in self.boxes:
+            if b.z1 < 0.15 or b.z0 > 0.88:
+                continue
+            qx = min(max(p[0], b.x0), b.x1)
+            qy = min(max(p[1], b.y0), b.y1)
+            if math.hypot(p[0] - qx, p[1] - qy) < self.radius:
+                return True
+        return False
+
+    def step(self, action: Action) -> bool:
+        """Apply an action; returns True when a forward step was blocked."""
+        if action == Action.TURN_LEFT:
+            self.heading += self.turn
+        elif action == Action.TURN_RIGHT:
+            self.heading -= self.turn
+        elif action == Action.MOVE_FORWARD:
+            new = self.pos + self.forward_step * np.array(
+                [math.cos(self.heading), math.sin(self.heading)]
+            )
+            if self.collides(new):
+                return True
+            self.pos = new
+        return False
+
+
+def room_world(intrinsics: CameraIntrinsics, size: float = 8.0, with_goal: bool = True) -> BoxWorld:
+    """Two rooms joined by a 1 m door, a few obstacles, a 'bed' in the far room."""
+    t = 0.1
+    walls = [
+        Box(-t, -t, size + t, 0.0),
+        Box(-t, size, size + t, size + t),
+        Box(-t, -t, 0.0, size + t),
+        Box(size, -t, size + t, size + t),
+        # dividing wall at x = size/2 with a door in y in [3.0, 4.0]
+        Box(size / 2 - t / 2, 0.0, size / 2 + t / 2, 3.0),
+        Box(size / 2 - t / 2, 4.0, size / 2 + t / 2, size),
+    ]
+    furniture = [
+        Box(1.0, 5.5, 2.0, 6.5, 0.0, 0.75, "table"),
+        Box(2.5, 1.0, 3.0, 1.5, 0.0, 0.9, "chair"),
+    ]
+    if with_goal:
+        furniture.append(Box(6.5, 6.0, 7.8, 7.8, 0.0, 0.6, "bed"))
+    world = BoxWorld(boxes=walls + furniture, intrinsics=intrinsics, pos=np.array([1.5, 2.0]))
+    return world
