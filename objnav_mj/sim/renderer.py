@@ -90,6 +90,8 @@ class EgoRenderer:
         if self._scene is None:
             raise RuntimeError("EgoRenderer.render called before set_scene")
         scene, vscn, ctx = self._scene, self._vscn, self._ctx
+        # another renderer in this process may have bound its own framebuffer meanwhile
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, ctx)
         mujoco.mjv_updateScene(scene.model, scene.data, self._opt, self._pert, self._cam,
                                mujoco.mjtCatBit.mjCAT_ALL, vscn)
         vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0

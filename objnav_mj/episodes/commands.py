@@ -1,0 +1,79 @@
+"""Click commands of the episodes layer (imports stay light; work modules load on use)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+
+@click.command("episodes")
+@click.option("--scenes", "scenes_dir", required=True,
+              type=click.Path(exists=True, file_okay=False, path_type=Path),
+              help="Directory of scene *.xml files (with optional .json sidecars).")
+@click.option("--per-scene", type=click.IntRange(min=1), default=10, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--out", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help="Output episode file (.json.gz).")
+@click.option("--scenes-root", type=click.Path(exists=True, file_okay=False, path_type=Path),
+              default=None, help="Root that scene_id paths are relative to [parent of --scenes].")
+@click.option("--min-geodesic", type=float, default=1.0, show_default=True)
+@click.option("--max-geodesic", type=float, default=30.0, show_default=True)
+@click.option("--categories", default=None,
+              help="Comma-separated goal categories [the six HM3D categories].")
+def generate_episodes(scenes_dir: Path, per_scene: int, seed: int, out: Path,
+                      scenes_root: Path | None, min_geodesic: float, max_geodesic: float,
+                      categories: str | None) -> None:
+    """Sample ObjectNav episodes for every scene in a directory."""
+    from objnav_mj.episodes.sampling import SamplingConfig, generate_episodes_for_dir
+    from objnav_mj.episodes.schema import save_episodes
+    from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSION
+
+    fields: dict = {"min_geodesic": min_geodesic, "max_geodesic": max_geodesic}
+    if categories:
+        fields["categories"] = [c.strip() for c in categories.split(",") if c.strip()]
+    sampling = SamplingConfig(**fields)
+    try:
+        episodes = generate_episodes_for_dir(scenes_dir, per_scene, seed, sampling=sampling,
+                                             scenes_root=scenes_root)
+    except (FileNotFoundError, ValueError) as exc:
+        raise click.ClickException(str(exc)) from exc
+    save_episodes(episodes, out, extra={"episode_generator_version": EPISODE_GENERATOR_VERSION})
+    click.echo(f"wrote {len(episodes)} episodes to {out}")
+
+
+@click.command("verify-split")
+@click.argument("name")
+@click.option("--root", type=click.Path(exists=True, file_okay=False, path_type=Path),
+              default=None, help="Data root holding scenes/ and episodes/ [the repository].")
+def verify_split(name: str, root: Path | None) -> None:
+    """Recompute a split's sha256 sums; exit non-zero on any difference from the manifest."""
+    from objnav_mj.episodes.splits import verify_split_files
+    from objnav_mj.paths import data_root
+
+    problems = verify_split_files(name, root or data_root())
+    for p in problems:
+        click.echo(f"DIFF {p}", err=True)
+    if problems:
+        click.echo(f"split {name!r}: {len(problems)} difference(s)", err=True)
+        sys.exit(1)
+    click.echo(f"split {name!r}: all files match the manifest")
+
+
+@click.command("freeze-split")
+@click.argument("name")
+@click.option("--root", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="Data root to write scenes/ and episodes/ into [the repository].")
+def freeze_split(name: str, root: Path | None) -> None:
+    """Regenerate a split's scenes and episodes from its spec and write the manifest."""
+    from objnav_mj.episodes.splits import SplitError, build_split
+    from objnav_mj.paths import data_root
+
+    try:
+        manifest = build_split(name, root or data_root())
+    except SplitError as exc:
+        raise click.ClickException(str(exc)) from exc
+    click.echo(f"split {name!r}: {manifest['num_scenes']} scenes, {manifest['num_episodes']} "
+               f"episodes, {len(manifest['files'])} files (scene generator "
+               f"{manifest['scene_generator_version']})")
