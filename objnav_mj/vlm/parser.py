@@ -220,7 +220,7 @@ def _action_in(phrase: str) -> str | None:
 def _field_value(text: str, label: str) -> str | None:
     """The text after `label ... :` up to the end of the line (or the next line if empty)."""
     m = re.search(
-        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s)[ \t]*([^\n]*)"
+        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s|[ \t]*(?=\n))[ \t]*([^\n]*)"
         r"(?:\n[ \t]*-?[ \t]*([^\n]*))?",
         text,
         re.IGNORECASE,
@@ -244,16 +244,30 @@ def _yes_no(value: str | None) -> bool | None:
     return None
 
 
+def _room_word(text: str) -> str | None:
+    """The room type named earliest in a phrase ("hallway leading to a kitchen" -> corridor)."""
+    best: tuple[int, str] | None = None
+    for pattern, room in ROOM_WORDS:
+        m = re.search(pattern, text, re.IGNORECASE)
+        if m and (best is None or m.start() < best[0]):
+            best = (m.start(), room)
+    return best[1] if best else None
+
+
 def _room(value: str | None, text: str) -> str | None:
-    """Canonical room name from a labelled value, else from "in a/the <room>" prose."""
-    candidates = [value] if value else []
-    m = re.search(r"\b(?:in|inside|entering|enter)\s+(?:a|an|the)\s+([a-z\- ]{3,30})", text, re.I)
-    if m:
-        candidates.append(m.group(1))
-    for cand in candidates:
-        for pattern, room in ROOM_WORDS:
-            if re.search(pattern, cand, re.IGNORECASE):
-                return room
+    """Canonical room name from a labelled value, else from prose ("looks like a bathroom")."""
+    if value:
+        room = _room_word(value)
+        if room:
+            return room
+    for m in re.finditer(
+        r"\b(?:in|inside|entering|enter|like|be|is)\s+(?:a|an|the)\s+([a-z\- ]{3,30})",
+        text,
+        re.IGNORECASE,
+    ):
+        room = _room_word(m.group(1))
+        if room:
+            return room
     if value:
         cleaned = re.split(r"[.;,(]", value)[0].strip().lower()
         return cleaned[:40] or None
