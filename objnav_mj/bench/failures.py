@@ -23,7 +23,8 @@ Without STOP (step limit reached):
    stopped.
 7. in_view_target_oversight: the target filled at least `seen_fraction` of a frame but the agent
    never came within `approach_m` of it.
-8. exploration_exhausted: the agent reported no frontiers over its last `exhausted_steps` steps.
+8. exploration_exhausted: the agent reported frontiers earlier but none over its last
+   `exhausted_steps` steps (agents that never report any, like the random walk, are skipped).
 9. premature_termination_loop: in the last `window` steps the agent entered at most
    `loop_max_new_cells` grid cells (`loop_cell_m`) it had not visited before, although frontiers
    remained: it oscillated or turned in place until time ran out.
@@ -158,10 +159,13 @@ def _collided_fraction(traj: Trajectory, cfg: FailureConfig) -> float:
 
 def _frontiers_exhausted(traj: Trajectory, cfg: FailureConfig) -> bool:
     tail = traj.agent_steps[-cfg.exhausted_steps :]
+    head = traj.agent_steps[: -cfg.exhausted_steps]
     if len(tail) < cfg.exhausted_steps:
         return False
+    # an agent that never reported a frontier (random walk) does not map frontiers at all
+    had_frontiers = any(int(s.get("num_frontiers") or 0) > 0 for s in head)
     counts = [s.get("num_frontiers") for s in tail]
-    return all(c is not None and int(c) == 0 for c in counts)
+    return had_frontiers and all(c is not None and int(c) == 0 for c in counts)
 
 
 def _on_goal_level(z: float, traj: Trajectory, cfg: FailureConfig) -> bool:

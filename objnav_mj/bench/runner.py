@@ -15,7 +15,7 @@ from typing import Any
 
 from objnav_mj.bench.config import ConfigError, RunConfig
 from objnav_mj.bench.episode import resolve_data_paths
-from objnav_mj.bench.records import RecordWriter, read_records, records_by_id
+from objnav_mj.bench.records import STEPS_DIR, RecordWriter, read_records, records_by_id
 from objnav_mj.bench.rundir import prepare_run_dir
 
 log = logging.getLogger(__name__)
@@ -116,6 +116,8 @@ def run_benchmark(
     run_dir = Path(out_dir) if out_dir is not None else default_out_dir(config)
     prepare_run_dir(run_dir, config, resolve_data_paths(config)[0])
     done = records_by_id(read_records(run_dir, repair=True))
+    for stale in (run_dir / STEPS_DIR).glob(".*.tmp"):  # a killed worker's half-written file
+        stale.unlink(missing_ok=True)
     wanted = {e.episode_id for e in episodes}
     records = [r for r in done.values() if r["episode_id"] in wanted]
     order = {e.episode_id: k for k, e in enumerate(episodes)}

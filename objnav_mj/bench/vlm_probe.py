@@ -18,7 +18,9 @@ def probe_vlm(config: VLMConfig) -> None:
     if config.backend == "openai":
         _probe_openai(config)
     elif config.backend == "hf":
-        if config.hf_model_path is not None and not config.hf_model_path.exists():
+        if config.hf_model_path is None:
+            raise VLMError("--vlm hf needs vlm.hf_model_path=DIR (a local LLaVA-NeXT model)")
+        if not config.hf_model_path.exists():
             raise VLMError(f"vlm.hf_model_path {str(config.hf_model_path)!r} does not exist")
         try:
             import transformers  # noqa: F401

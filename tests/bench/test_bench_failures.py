@@ -149,6 +149,12 @@ def test_no_frontiers_left_is_exploration_exhausted():
     assert mode(t) == FailureMode.EXPLORATION_EXHAUSTED
 
 
+def test_agent_that_never_maps_frontiers_is_not_exhausted():
+    # the random walk reports 0 frontiers on every step: not "exhausted", just exploring
+    t = traj(straight_walk(200), stop=False, dtg=5.0, agent_steps=steps(200, frontiers=0))
+    assert mode(t) == FailureMode.TIMEOUT_EXPLORING
+
+
 def test_turning_in_place_with_frontiers_is_loop():
     infos = straight_walk(100)  # explores first
     last = infos[-1]["position"]
