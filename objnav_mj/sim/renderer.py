@@ -47,6 +47,8 @@ class EgoRenderer:
         self._seg = np.empty((height, width, 3), dtype=np.uint8)
         self._depth = np.empty((height, width), dtype=np.float32)
         self._segid_to_instance = np.full(1, -1, dtype=np.int32)
+        self._seg_ngeom = -1
+        self._seg_channels = 1
         self._near = self._far = 0.0
 
     def set_scene(self, scene: SimScene) -> None:
@@ -69,21 +71,40 @@ class EgoRenderer:
         self._near = float(model.vis.map.znear * extent)
         self._far = float(model.vis.map.zfar * extent)
         self._scene = scene
-        self._segid_to_instance = np.full(1, -1, dtype=np.int32)
+        self._seg_ngeom = -1
 
     def _update_segment_table(self) -> None:
-        """Map visual-scene geom index + 1 (the IDCOLOR value) to instance id."""
+        """Map the IDCOLOR value (visual-scene geom index + 1) to instance id, padded so that
+        every value of the colour channels in use is a valid index (no clipping per frame)."""
         vscn, scene = self._vscn, self._scene
         n = vscn.ngeom
-        if len(self._segid_to_instance) == n + 1:
+        if self._seg_ngeom == n:
             return
-        table = np.full(n + 1, -1, dtype=np.int32)
+        self._seg_channels = 1 if n + 1 <= 256 else 2 if n + 1 <= 65536 else 3
+        table = np.full(256 ** min(self._seg_channels, 2) if self._seg_channels < 3 else n + 1,
+                        -1, dtype=np.int32)
         geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
         for i in range(n):
             vg = vscn.geoms[i]
             if vg.objtype == geom_type and 0 <= vg.objid < len(scene.geom_instance):
                 table[vg.segid + 1] = scene.geom_instance[vg.objid]
         self._segid_to_instance = table
+        self._seg_ngeom = n
+
+    def _decode_segments(self, seg: np.ndarray) -> np.ndarray:
+        """IDCOLOR pixels -> instance ids, reading only the colour channels the scene needs."""
+        table = self._segid_to_instance
+        if self._seg_channels == 1:
+            return table[seg[..., 0]]
+        if self._seg_channels == 2:
+            segid = seg[..., 1].astype(np.uint16)
+            segid <<= 8
+            segid |= seg[..., 0]
+            return table[segid]
+        s32 = seg.astype(np.int32)
+        segid = s32[..., 0] | (s32[..., 1] << 8) | (s32[..., 2] << 16)
+        np.clip(segid, 0, len(table) - 1, out=segid)
+        return table[segid]
 
     def render(self, semantic: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """(rgb uint8 HxWx3, depth float32 HxW metres, semantic int32 HxW or None)."""
@@ -99,9 +120,11 @@ class EgoRenderer:
         mujoco.mjr_render(self._rect, vscn, ctx)
         mujoco.mjr_readPixels(self._rgb, self._depth, self._rect, ctx)
         rgb = self._rgb[::-1].copy()
-        zbuf = self._depth[::-1]
         near, far = self._near, self._far
-        depth = (near / (1.0 - zbuf * (1.0 - near / far))).astype(np.float32)
+        # z_lin = near / (1 - z_buf (1 - near / far)), in float32 and in place
+        depth = np.multiply(self._depth[::-1], np.float32(near / far - 1.0))
+        depth += np.float32(1.0)
+        np.divide(np.float32(near), depth, out=depth)
         depth[(depth < self.min_depth) | (depth > self.max_depth)] = 0.0
         if not semantic:
             return rgb, depth, None
@@ -112,10 +135,7 @@ class EgoRenderer:
         vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
         vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
         self._update_segment_table()
-        seg = self._seg[::-1].astype(np.int32)
-        segid = seg[..., 0] | (seg[..., 1] << 8) | (seg[..., 2] << 16)
-        np.clip(segid, 0, len(self._segid_to_instance) - 1, out=segid)
-        return rgb, depth, self._segid_to_instance[segid]
+        return rgb, depth, self._decode_segments(self._seg[::-1])
 
     def close(self) -> None:
         """Free the scene's GPU resources (the process GL context stays)."""
