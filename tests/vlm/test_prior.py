@@ -1,0 +1,179 @@
+"""The offline prior scorer: room naming, judgements, action scores, error rates, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from objnav_mj.vlm import (
+    PerceptionContext,
+    RegionDetection,
+    VLMConfig,
+    VLMError,
+    VLMRequest,
+    make_backend,
+    parse_response,
+)
+from objnav_mj.vlm.backends.prior import CooccurrenceTable, PriorBackend, clearance_m
+from objnav_mj.vlm.map_image import FREE, OBSTACLE
+
+EXACT = dict(room_error=0, can_be_found_error=0, found_error=0, score_noise=0, format_error=0)
+
+
+def _open_map() -> np.ndarray:
+    return np.full((200, 200), FREE, np.uint8)
+
+
+def _ask(backend: PriorBackend, ctx: PerceptionContext):
+    reply = backend.complete(VLMRequest(prompt="p", images=[], context=ctx))
+    return parse_response(reply.text), reply
+
+
+def _ctx(target, dets, grid=None, heading=0.0, history=(), step=0):
+    return PerceptionContext(
+        target=target,
+        detections=[RegionDetection(c, r, a, 2.0) for c, r, a in dets],
+        obstacle_map=_open_map() if grid is None else grid,
+        agent_cell=(100, 100),
+        agent_heading=heading,
+        action_history=list(history),
+        step=step,
+    )
+
+
+def test_name_says_it_is_not_a_vlm():
+    backend = make_backend(VLMConfig())
+    assert "no VLM" in backend.name and "prior" in backend.name
+
+
+@pytest.mark.parametrize(
+    "dets, room",
+    [
+        ([("bed", "center", 9000), ("nightstand", "left", 2000)], "bedroom"),
+        ([("toilet", "left", 4000), ("sink", "right", 3000)], "bathroom"),
+        ([("refrigerator", "center", 8000), ("stove", "right", 4000)], "kitchen"),
+        ([("sofa", "center", 9000), ("coffee_table", "center", 3000)], "living room"),
+        ([("desk", "center", 6000), ("bookshelf", "left", 6000)], "office"),
+    ],
+)
+def test_room_from_cooccurrence(dets, room):
+    answer, _ = _ask(PriorBackend(**EXACT), _ctx("chair", dets))
+    assert answer.ok and answer.room_type == room
+
+
+def test_narrow_empty_space_is_a_corridor():
+    grid = np.full((200, 200), OBSTACLE, np.uint8)
+    grid[95:106, :] = FREE  # 0.55 m wide, long along +x
+    answer, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [], grid=grid))
+    assert answer.room_type == "corridor"
+
+
+def test_can_be_found_follows_the_table():
+    kitchen = [("refrigerator", "center", 8000), ("stove", "right", 4000)]
+    assert _ask(PriorBackend(**EXACT), _ctx("toilet", kitchen))[0].can_be_found is False
+    assert _ask(PriorBackend(**EXACT), _ctx("chair", kitchen))[0].can_be_found is True
+
+
+def test_target_in_the_centre_means_found_and_forward():
+    answer, _ = _ask(PriorBackend(**EXACT), _ctx("tv_monitor", [("tv_monitor", "center", 5000)]))
+    assert answer.found is True
+    assert answer.best_action() == "forward" and answer.recommended_action == "forward"
+    assert answer.scores["forward"] > 0.5
+
+
+@pytest.mark.parametrize("side, action", [("left", "turn_left"), ("right", "turn_right")])
+def test_turn_towards_related_objects(side, action):
+    answer, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [("nightstand", side, 5000)]))
+    assert answer.found is False
+    assert answer.best_action() == action
+
+
+def test_wall_ahead_suppresses_forward():
+    grid = _open_map()
+    grid[:, 104:] = OBSTACLE  # 0.2 m ahead along +x
+    blocked, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [], grid=grid))
+    open_, _ = _ask(PriorBackend(**EXACT), _ctx("bed", []))
+    assert blocked.scores["forward"] < 0.5 * open_.scores["forward"]
+
+
+def test_boxed_in_means_backward():
+    grid = _open_map()
+    grid[:, 106:] = OBSTACLE
+    grid[106:, :] = OBSTACLE
+    grid[:95, :] = OBSTACLE
+    answer, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [], grid=grid))
+    assert answer.best_action() == "backward"
+
+
+def test_turning_loop_pushes_forward():
+    loop = ["TURN_LEFT", "TURN_RIGHT", "TURN_LEFT", "TURN_RIGHT"]
+    plain, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [("nightstand", "left", 5000)]))
+    looped, _ = _ask(PriorBackend(**EXACT), _ctx("bed", [("nightstand", "left", 5000)],
+                                                   history=loop))
+    assert looped.scores["forward"] > plain.scores["forward"]
+    assert looped.scores["turn_left"] < plain.scores["turn_left"]
+
+
+def test_clearance_along_a_ray():
+    grid = _open_map()
+    grid[100, 130] = OBSTACLE  # 30 cells = 1.5 m along +x
+    ctx = _ctx("bed", [], grid=grid)
+    assert clearance_m(ctx, 0.0) == pytest.approx(1.45, abs=0.06)
+    assert clearance_m(ctx, math.pi) == 3.0
+
+
+def test_deterministic_given_seed_and_request():
+    ctx = _ctx("bed", [("nightstand", "left", 5000)], step=7)
+    a = PriorBackend(seed=3).complete(VLMRequest("p", [], ctx)).text
+    b = PriorBackend(seed=3).complete(VLMRequest("p", [], ctx)).text
+    assert a == b
+    texts = {
+        PriorBackend(seed=s).complete(VLMRequest("p", [], ctx)).text for s in range(20)
+    }
+    assert len(texts) > 1  # the noise and error draws depend on the seed
+
+
+def test_error_rates_are_what_is_configured():
+    backend = PriorBackend(seed=1, room_error=0.3, can_be_found_error=0, found_error=0.2,
+                           score_noise=0, format_error=0.1)
+    wrong_room = false_found = fallbacks = 0
+    n = 600
+    for step in range(n):
+        ctx = _ctx("bed", [("bed", "center", 9000), ("nightstand", "left", 3000)], step=step)
+        answer, _ = _ask(backend, ctx)
+        wrong_room += answer.room_type != "bedroom"
+        false_found += answer.found is False
+        fallbacks += not answer.ok
+    for count, rate in ((wrong_room, 0.3), (false_found, 0.2), (fallbacks, 0.1)):
+        assert abs(count / n - rate) < 0.06, (count, rate)
+
+
+def test_without_context_the_answer_is_uniform():
+    reply = PriorBackend().complete(VLMRequest("p", [], None))
+    answer = parse_response(reply.text)
+    assert answer.ok and set(answer.scores.values()) == {0.25}
+
+
+def test_uniform_backend():
+    backend = make_backend(VLMConfig(backend="uniform"))
+    answer = parse_response(backend.complete(VLMRequest("p", [], None)).text)
+    assert "no VLM" in backend.name
+    assert answer.ok and len(set(answer.scores.values())) == 1
+
+
+def test_bad_table_names_file_and_category(tmp_path):
+    path = tmp_path / "table.yaml"
+    path.write_text("rooms: [bedroom, kitchen]\ntable:\n  bed: [0.9]\n")
+    with pytest.raises(VLMError, match=r"table\.yaml: table\.bed must be 2 values"):
+        CooccurrenceTable.load(path)
+
+
+def test_shipped_table_covers_the_targets():
+    table = CooccurrenceTable.load()
+    for target in ("chair", "sofa", "bed", "toilet", "tv_monitor", "plant"):
+        assert target in table.values
+    for room in ("bedroom", "living room", "kitchen", "corridor", "bathroom"):
+        assert room in table.rooms
+    assert table.relatedness("nightstand", "bed") > table.relatedness("refrigerator", "bed")
