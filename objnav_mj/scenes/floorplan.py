@@ -377,6 +377,22 @@ def _subtract(lo: float, hi: float, cuts: list[tuple[float, float]]) -> list[tup
     return [(a, b) for a, b in pieces if b - a > 1e-3]
 
 
+EXTERIOR_THICKNESS = 0.15
+
+
+def exterior_walls(plan: FloorPlan, height: float) -> list[WallBox]:
+    """The house's outer shell just outside the rooms' own skins (the house is closed)."""
+    b = plan.bounds
+    t = EXTERIOR_THICKNESS
+    rects = {
+        "s": Rect(b.x0 - t, b.y0 - t, b.x1 + t, b.y0),
+        "n": Rect(b.x0 - t, b.y1, b.x1 + t, b.y1 + t),
+        "w": Rect(b.x0 - t, b.y0, b.x0, b.y1),
+        "e": Rect(b.x1, b.y0, b.x1 + t, b.y1),
+    }
+    return [WallBox(-1, r, 0.0, height, f"wall_ext_{k}") for k, r in rects.items()]
+
+
 def wall_boxes(plan: FloorPlan, height: float, door_height: float = 2.1) -> list[WallBox]:
     """Every room's inner wall skins with doorway gaps, plus lintels above the doorways."""
     boxes: list[WallBox] = []

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from objnav_mj.scenes.floorplan import FloorPlan, Rect, wall_boxes
+from objnav_mj.scenes.floorplan import FloorPlan, Rect, exterior_walls, wall_boxes
 from objnav_mj.scenes.furniture import (
     LAMPSHADE_MATERIAL,
     MIRROR_MATERIAL,
@@ -60,7 +60,7 @@ def _r(values: object, nd: int = 4) -> list[float]:
 
 
 def _add_surface_material(spec: mujoco.MjSpec, name: str, style: SurfaceStyle, rgba: list[float],
-                          specular: float = 0.1) -> None:
+                          specular: float = 0.1, emission: float = 0.0) -> None:
     tex = spec.add_texture(
         name=f"tex_{name}", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=_BUILTIN[style.builtin],
         rgb1=_r(style.rgb1, 3), rgb2=_r(style.rgb2, 3), mark=_MARK[style.mark],
@@ -68,7 +68,7 @@ def _add_surface_material(spec: mujoco.MjSpec, name: str, style: SurfaceStyle, r
         height=TEXTURE_SIZE,
     )
     mat = spec.add_material(name=name, texrepeat=_r(style.repeat, 3), texuniform=True,
-                            rgba=rgba, specular=specular, shininess=0.2)
+                            rgba=rgba, specular=specular, shininess=0.2, emission=emission)
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = tex.name
 
 
@@ -106,15 +106,16 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
     vis = spec.visual
     vis.quality.shadowsize = 0
     vis.quality.offsamples = 0
-    vis.headlight.ambient = [0.32, 0.32, 0.32]
-    vis.headlight.diffuse = [0.38, 0.38, 0.38]
+    vis.headlight.ambient = [0.42, 0.42, 0.42]
+    vis.headlight.diffuse = [0.3, 0.3, 0.3]
     vis.headlight.specular = [0.05, 0.05, 0.05]
     vis.global_.offwidth = 1280
     vis.global_.offheight = 960
     vis.map.znear = 0.01
     spec.stat.extent = 10.0
 
-    spec.add_material(name="mat_ceiling", rgba=[0.96, 0.96, 0.95, 1.0], specular=0.0)
+    spec.add_material(name="mat_ceiling", rgba=[0.96, 0.96, 0.95, 1.0], specular=0.0,
+                      emission=0.35)
     spec.add_material(name=SCREEN_MATERIAL, rgba=[1, 1, 1, 1], emission=0.55, specular=0.6,
                       shininess=0.8)
     spec.add_material(name=LAMPSHADE_MATERIAL, rgba=[1, 1, 1, 1], emission=0.6, specular=0.0)
@@ -124,22 +125,25 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
     for room in plan.rooms:
         floor_style, wall_style = room_style(room.type, rng)
         _add_surface_material(spec, f"mat_floor_r{room.id}", floor_style, [1, 1, 1, 1], 0.15)
-        _add_surface_material(spec, f"mat_wall_r{room.id}", wall_style, [1, 1, 1, 1], 0.05)
+        _add_surface_material(spec, f"mat_wall_r{room.id}", wall_style, [1, 1, 1, 1], 0.05, 0.12)
         r = room.rect
         _box_geom(world, f"floor_r{room.id}", r, -FLOOR_THICKNESS, 0.0, f"mat_floor_r{room.id}")
         _box_geom(world, f"ceiling_r{room.id}", r, CEILING_HEIGHT, CEILING_HEIGHT + 0.05,
                   "mat_ceiling")
     for wb in wall_boxes(plan, CEILING_HEIGHT):
         _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, f"mat_wall_r{wb.room_id}")
+    spec.add_material(name="mat_exterior", rgba=[0.7, 0.68, 0.64, 1.0], specular=0.0)
+    for wb in exterior_walls(plan, CEILING_HEIGHT + 0.05):
+        _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, "mat_exterior")
     lit = sorted(plan.rooms, key=lambda rm: -rm.rect.area)[:MAX_LIGHTS]
     for room in sorted(lit, key=lambda rm: rm.id):
         cx, cy = room.rect.center
-        level = round(float(rng.uniform(0.4, 0.5)), 3)
+        level = round(float(rng.uniform(0.35, 0.45)), 3)
         world.add_light(
             name=f"light_r{room.id}", type=mujoco.mjtLightType.mjLIGHT_POINT,
             pos=_r([cx, cy, CEILING_HEIGHT - 0.2]), castshadow=False,
             diffuse=[level, level, round(level * 0.95, 3)], specular=[0.05, 0.05, 0.05],
-            ambient=[0.0, 0.0, 0.0], attenuation=[1.0, 0.0, 0.02],
+            ambient=[0.0, 0.0, 0.0], attenuation=[1.0, 0.0, 0.01],
         )
     for inst in objects:
         p = inst.placed

@@ -181,10 +181,9 @@ class RoomFurnisher:
             oy = lo if end == 0 else hi if end == 1 else lo + (hi - lo) * float(along or 0.0)
         return ox, oy, q, _shift(fp, ox, oy)
 
-    def _candidate(self, entry: PriorEntry, model: FurnitureModel,
-                   anchor: Placed | None) -> Candidate | None:
+    def _candidate(self, entry: PriorEntry, model: FurnitureModel, anchor: Placed | None,
+                   mode: str) -> Candidate | None:
         rng = self.rng
-        mode = entry.place
         if mode in ("wall", "corner"):
             side = SIDES[int(rng.integers(4))]
             end = int(rng.integers(2)) if mode == "corner" else None
@@ -314,13 +313,16 @@ class RoomFurnisher:
             for _try in range(entry.tries):
                 anchor = anchors[int(rng.integers(len(anchors)))] if anchors else None
                 model = build(entry.category, rng, entry.variant)
-                cand = self._candidate(entry, model, anchor)
+                mode = entry.place
+                if entry.fallback is not None and _try >= entry.tries // 2:
+                    mode = entry.fallback
+                cand = self._candidate(entry, model, anchor, mode)
                 if cand is None:
                     continue
                 ox, oy, oz, q, fp, side = cand
                 placed = Placed(model, self.room.id, round(ox, 3), round(oy, 3), round(oz, 3), q,
                                 _shift(fp, round(ox, 3) - ox, round(oy, 3) - oy), side,
-                                entry.name, on_top=entry.place == "ontop")
+                                entry.name, on_top=mode == "ontop")
                 if self._fits(placed, anchor):
                     if anchor is not None and placed.on_top:
                         anchor.supports += 1

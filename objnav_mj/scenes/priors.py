@@ -29,12 +29,15 @@ class PriorEntry(BaseModel):
     place: PlaceMode = "wall"
     anchor: str | None = None
     gap: tuple[float, float] = (0.03, 0.1)
+    fallback: PlaceMode | None = None  # mode tried for the second half of the tries
     tries: int = Field(30, ge=1)
 
     @model_validator(mode="after")
     def _check(self) -> PriorEntry:
         if self.category not in BUILDERS:
             raise ValueError(f"unknown category {self.category!r}")
+        if self.fallback is not None and self.fallback in ANCHORED:
+            raise ValueError(f"fallback {self.fallback!r} must be a mode without anchor")
         if (self.place in ANCHORED) != (self.anchor is not None):
             raise ValueError(f"place {self.place!r} needs an anchor exactly when anchored")
         if not 0 <= self.count[0] <= self.count[1]:

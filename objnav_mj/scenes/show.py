@@ -167,6 +167,31 @@ class EgoRenderer:
         self.renderer.update_scene(self.data, camera=self.camera)
         return self.renderer.render().copy()
 
+    def visible_categories(self, x: float, y: float, heading: float,
+                           min_pixels: int = 400) -> dict[str, int]:
+        """Category -> pixel count in the segmentation render of this view (geom-name tags)."""
+        import mujoco
+
+        from objnav_mj.scenes.furniture import BUILDERS
+        from objnav_mj.scenes.metadata import parse_object_geom_name
+
+        self.camera.lookat[:] = [x + math.cos(heading), y + math.sin(heading), CAMERA_HEIGHT]
+        self.camera.azimuth = math.degrees(heading)
+        self.renderer.enable_segmentation_rendering()
+        try:
+            self.renderer.update_scene(self.data, camera=self.camera)
+            seg = self.renderer.render()
+        finally:
+            self.renderer.disable_segmentation_rendering()
+        ids, types = seg[..., 0], seg[..., 1]
+        geom_ids = ids[(types == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids >= 0)]
+        counts: dict[str, int] = {}
+        for gid, n in zip(*np.unique(geom_ids, return_counts=True), strict=True):
+            parsed = parse_object_geom_name(self.model.geom(int(gid)).name, set(BUILDERS))
+            if parsed is not None:
+                counts[parsed[1]] = counts.get(parsed[1], 0) + int(n)
+        return {k: v for k, v in sorted(counts.items()) if v >= min_pixels}
+
     def close(self) -> None:
         self.renderer.close()
 

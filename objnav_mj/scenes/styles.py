@@ -46,8 +46,8 @@ def _wall_tile(rgb: RGB, size: float) -> SurfaceStyle:
 
 
 FLOORS: dict[str, list[SurfaceStyle]] = {
-    "living_room": [_wood((0.62, 0.43, 0.26)), _wood((0.72, 0.55, 0.36)), _wood((0.5, 0.33, 0.2))],
-    "dining_room": [_wood((0.55, 0.36, 0.22)), _wood((0.68, 0.5, 0.33))],
+    "living_room": [_wood((0.72, 0.52, 0.33)), _wood((0.8, 0.63, 0.42)), _wood((0.62, 0.42, 0.27))],
+    "dining_room": [_wood((0.66, 0.45, 0.28)), _wood((0.76, 0.58, 0.4))],
     "kitchen": [_tile((0.88, 0.88, 0.86), (0.3, 0.3, 0.32), 0.3),
                 _tile((0.85, 0.78, 0.66), (0.72, 0.62, 0.5), 0.4),
                 _tile((0.8, 0.8, 0.8), (0.65, 0.67, 0.7), 0.35)],

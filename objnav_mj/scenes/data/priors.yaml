@@ -15,6 +15,9 @@
 #              around   around the anchor (a table), facing it (chairs)
 #              ontop    standing on top of the anchor (TV on a stand, monitor on a desk)
 #   gap        [min, max] metres between the object and its anchor (front / around / beside)
+#   fallback   a mode without anchor used for the second half of the tries (a TV stand that
+#              cannot face the sofa goes on any wall)
+#   tries      candidate poses sampled per instance (default 30)
 # Every placement keeps a clear zone inside each doorway, keeps the room's free floor connected
 # for an agent of radius 0.18 m and keeps every object reachable; a candidate that breaks one of
 # these is resampled and, after `tries` failures, dropped.
@@ -22,7 +25,7 @@ living_room:
   objects:
     - {category: rug, prob: 0.7, count: [1, 1], place: middle}
     - {category: sofa, name: sofa, prob: 0.97, count: [1, 1], place: wall}
-    - {category: cabinet, variant: tv_stand, name: tv_stand, prob: 0.95, count: [1, 1], place: facing, anchor: sofa}
+    - {category: cabinet, variant: tv_stand, name: tv_stand, prob: 0.95, count: [1, 1], place: facing, anchor: sofa, fallback: wall}
     - {category: tv_monitor, variant: tv, prob: 1.0, count: [1, 1], place: ontop, anchor: tv_stand}
     - {category: table, variant: coffee, prob: 0.75, count: [1, 1], place: front, anchor: sofa, gap: [0.35, 0.5]}
     - {category: chair, variant: arm, prob: 0.6, count: [1, 2], place: wall}

@@ -1,0 +1,69 @@
+"""Furniture models: several parts in plausible proportions, varied per instance, rugs flat."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from objnav_mj.scenes.furniture import BUILDERS, TARGET_CATEGORIES, build
+
+VARIANTS = [("chair", "dining"), ("chair", "arm"), ("chair", "office"), ("tv_monitor", "tv"),
+            ("tv_monitor", "monitor"), ("table", "coffee"), ("cabinet", "tv_stand"),
+            ("sink", "bathroom"), ("lamp", "table")]
+# (min height, max height) of a plausible instance, metres
+HEIGHTS = {"chair": (0.7, 1.2), "sofa": (0.7, 1.0), "bed": (0.9, 1.4), "toilet": (0.7, 0.9),
+           "plant": (0.5, 1.9), "tv_monitor": (0.3, 0.9), "refrigerator": (1.6, 2.0),
+           "wardrobe": (1.8, 2.2), "rug": (0.0, 0.01), "table": (0.35, 0.8)}
+
+
+@pytest.mark.parametrize("category", sorted(BUILDERS))
+def test_every_category_builds_several_valid_parts(category: str) -> None:
+    model = build(category, np.random.default_rng(1))
+    assert model.category == category
+    min_parts = 3 if category in TARGET_CATEGORIES else (1 if category == "rug" else 3)
+    assert len(model.parts) >= min_parts
+    names = [p.name for p in model.parts]
+    assert len(set(names)) == len(names)
+    assert all(n.replace("_", "").isalnum() and n.islower() for n in names)
+    for p in model.parts:
+        assert all(s > 0 for s in p.size), (category, p)
+        assert p.kind in ("box", "cylinder", "capsule", "sphere", "ellipsoid")
+    lo, hi = model.aabb()
+    assert abs(lo[2]) < 1e-6, "models stand on the floor"
+    if category in HEIGHTS:
+        assert HEIGHTS[category][0] <= hi[2] <= HEIGHTS[category][1]
+
+
+@pytest.mark.parametrize("category,variant", VARIANTS)
+def test_variants_build(category: str, variant: str) -> None:
+    model = build(category, np.random.default_rng(2), variant)
+    assert model.variant == variant and len(model.parts) >= 3
+
+
+@pytest.mark.parametrize("category", TARGET_CATEGORIES)
+def test_instances_vary_in_size_and_colour(category: str) -> None:
+    models = [build(category, np.random.default_rng(s)) for s in range(8)]
+    sizes = {tuple(np.round(np.subtract(m.aabb()[1], m.aabb()[0]), 3)) for m in models}
+    colours = {m.parts[0].rgba for m in models}
+    assert len(sizes) >= 3 and len(colours) >= 3
+
+
+def test_target_parts_as_described() -> None:
+    rng = np.random.default_rng(0)
+    parts = {c: {p.name for p in build(c, rng).parts} for c in TARGET_CATEGORIES}
+    assert {"seat", "back", "leg0"} <= parts["chair"]
+    assert {"tank", "bowl", "seat"} <= parts["toilet"]
+    assert {"pot"} <= parts["plant"] and any(n.startswith("leaves") for n in parts["plant"])
+    assert {"frame", "mattress", "pillow0"} <= parts["bed"]
+    assert {"screen", "bezel"} <= parts["tv_monitor"]
+
+
+def test_rug_is_flat_and_not_collidable() -> None:
+    rug = build("rug", np.random.default_rng(0))
+    assert not rug.collide and rug.height < 0.01
+    assert all(build(c, np.random.default_rng(0)).collide for c in BUILDERS if c != "rug")
+
+
+def test_unknown_category() -> None:
+    with pytest.raises(ValueError, match="unknown furniture category 'piano'"):
+        build("piano", np.random.default_rng(0))
