@@ -17,11 +17,15 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from objnav_mj.scenes.furniture import TARGET_CATEGORIES
-from objnav_mj.scenes.generate import write_house
-from objnav_mj.scenes.metadata import load_metadata
-from objnav_mj.scenes.show import EgoRenderer, room_views
-from objnav_mj.scenes.validate import load_model
+from objnav_mj.gl import select_gl_backend
+
+select_gl_backend()  # before mujoco is imported
+
+from objnav_mj.scenes.furniture import TARGET_CATEGORIES  # noqa: E402
+from objnav_mj.scenes.generate import write_house  # noqa: E402
+from objnav_mj.scenes.metadata import load_metadata  # noqa: E402
+from objnav_mj.scenes.show import EgoRenderer, room_views  # noqa: E402
+from objnav_mj.scenes.validate import load_model  # noqa: E402
 
 ROOM_ORDER = ["living_room", "kitchen", "dining_room", "bedroom", "bathroom", "office", "corridor"]
 

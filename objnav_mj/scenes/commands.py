@@ -90,6 +90,9 @@ def validate(path: Path, quiet: bool) -> None:
 @click.option("--per-room", default=2, show_default=True, help="Egocentric views per room.")
 def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
     """Draw a scene from above with room types and object categories labelled."""
+    from objnav_mj.gl import GLBackendError, select_gl_backend
+
+    select_gl_backend()  # before mujoco is imported: it reads MUJOCO_GL once
     from objnav_mj.scenes.metadata import SceneFileError
     from objnav_mj.scenes.show import draw_topdown, render_ego_views
 
@@ -98,5 +101,5 @@ def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
         if ego:
             ego_png = out_png.with_name(out_png.stem + "_ego.png")
             click.echo(f"wrote {render_ego_views(xml_path, ego_png, per_room)}")
-    except SceneFileError as exc:
+    except (SceneFileError, GLBackendError) as exc:
         raise click.ClickException(str(exc)) from exc

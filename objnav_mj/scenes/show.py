@@ -145,16 +145,20 @@ class EgoRenderer:
     """Renders egocentric RGB frames of one model with the agent's camera geometry."""
 
     def __init__(self, model: object, width: int = WIDTH, height: int = HEIGHT) -> None:
-        from objnav_mj.gl import select_gl_backend
+        from objnav_mj.gl import INSTALL_HINT, GLBackendError, select_gl_backend
 
-        select_gl_backend()
+        backend = select_gl_backend()
         import mujoco
 
         self.model = model
         model.vis.global_.fovy = vertical_fov_deg(HFOV_DEG, width, height)  # type: ignore[attr-defined]
         self.data = mujoco.MjData(model)
         mujoco.mj_forward(model, self.data)
-        self.renderer = mujoco.Renderer(model, height=height, width=width)
+        try:
+            self.renderer = mujoco.Renderer(model, height=height, width=width)
+        except Exception as exc:  # GL failures surface as many unrelated exception types
+            raise GLBackendError(f"cannot render with MUJOCO_GL={backend!r}: {exc}. "
+                                 f"{INSTALL_HINT}") from exc
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
         self.camera.distance = 1.0
