@@ -100,11 +100,11 @@ def render_map_image(
 
 
 def combine_side_by_side(images: list[np.ndarray], gap: int = 8) -> np.ndarray:
-    """One image from several (for servers that take one image per message): equal heights,
-    left to right, separated by a white gap."""
+    """One image from several (for servers that take one image per message): left to right,
+    all scaled to the first image's height, separated by a white gap."""
     if not images:
         raise ValueError("combine_side_by_side needs at least one image")
-    height = max(im.shape[0] for im in images)
+    height = images[0].shape[0]
     parts: list[np.ndarray] = []
     for i, im in enumerate(images):
         if im.shape[0] != height:

@@ -226,6 +226,9 @@ def start_server(
 ) -> tuple[VLMHTTPServer, threading.Thread]:
     """Serve in a background thread (port 0 = any free port); stop with `server.shutdown()`."""
     server = VLMHTTPServer((host, port), backend, model_name)
-    thread = threading.Thread(target=server.serve_forever, name="vlm-server", daemon=True)
+    thread = threading.Thread(
+        target=server.serve_forever, kwargs={"poll_interval": 0.05}, name="vlm-server",
+        daemon=True,
+    )
     thread.start()
     return server, thread

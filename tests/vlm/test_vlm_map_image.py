@@ -81,9 +81,9 @@ def test_bad_map_is_a_clear_error():
         render_map_image(_ctx(np.zeros((4, 4, 2), np.uint8)))
 
 
-def test_combine_side_by_side_scales_to_one_height():
+def test_combine_side_by_side_scales_to_the_first_height():
     a = np.zeros((480, 640, 3), np.uint8)
     b = np.full((336, 336, 3), 7, np.uint8)
     out = combine_side_by_side([a, b], gap=8)
     assert out.shape == (480, 640 + 8 + 480, 3)
-    assert (out[:, -480:] == 7).all()
+    assert (out[:, -480:] == 7).all() and (out[:, 640:648] == 255).all()
