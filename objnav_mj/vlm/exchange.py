@@ -71,19 +71,16 @@ def load_exchanges(path: Path) -> list[dict[str, Any]]:
             text = _open_text(file)
         except (OSError, EOFError, UnicodeDecodeError) as exc:
             raise VLMError(f"replay log {file}: cannot read ({exc})") from exc
-        stripped = text.lstrip()
         try:
-            if stripped.startswith("[") or (stripped.startswith("{") and "\n{" not in stripped):
-                _collect(json.loads(text), records)
-            else:
-                for lineno, line in enumerate(text.splitlines(), 1):
-                    if line.strip():
-                        try:
-                            _collect(json.loads(line), records)
-                        except json.JSONDecodeError as exc:
-                            raise VLMError(
-                                f"replay log {file} line {lineno}: not JSON ({exc.msg})"
-                            ) from exc
-        except json.JSONDecodeError as exc:
-            raise VLMError(f"replay log {file}: not JSON at line {exc.lineno} ({exc.msg})") from exc
+            _collect(json.loads(text), records)
+            continue
+        except json.JSONDecodeError:
+            pass  # not one document: read it as JSON lines
+        for lineno, line in enumerate(text.splitlines(), 1):
+            if line.strip():
+                try:
+                    _collect(json.loads(line), records)
+                except json.JSONDecodeError as exc:
+                    where = f"replay log {file} line {lineno}"
+                    raise VLMError(f"{where}: not JSON ({exc.msg})") from exc
     return records
