@@ -17,6 +17,7 @@ WALL_HALF = 0.06  # each room's inner wall skin is this thick, so shared walls a
 DOOR_MIN_WIDTH = 0.9
 DOOR_MAX_WIDTH = 1.1
 DOOR_END_MARGIN = 0.25  # doorway edge to the nearest room corner
+OPEN_PLAN_WIDTH = 2.6  # widest opening between living, dining room and kitchen
 
 # nominal extent along the band (metres) per room type: (low, high)
 ROOM_WIDTH = {
@@ -167,7 +168,8 @@ def _band_widths(types: list[str], total: float | None, rng: np.random.Generator
 
 
 def _add_door(
-    plan: FloorPlan, a: int, b: int, rng: np.random.Generator, required: bool = True
+    plan: FloorPlan, a: int, b: int, rng: np.random.Generator, required: bool = True,
+    max_width: float = DOOR_MAX_WIDTH,
 ) -> bool:
     """Cut a doorway on the wall rooms a and b share; False when the wall is too short."""
     edge = shared_edge(plan.room(a).rect, plan.room(b).rect)
@@ -181,7 +183,7 @@ def _add_door(
         if required:
             raise FloorPlanError(f"wall between rooms {a} and {b} is only {hi - lo:.2f} m")
         return False
-    width = round(float(rng.uniform(DOOR_MIN_WIDTH, min(DOOR_MAX_WIDTH, room_max))), 2)
+    width = round(float(rng.uniform(DOOR_MIN_WIDTH, min(max_width, room_max))), 2)
     start = round(float(rng.uniform(lo + DOOR_END_MARGIN, hi - DOOR_END_MARGIN - width)), 2)
     start = max(start, lo + DOOR_END_MARGIN)
     end = round(start + width, 2)
@@ -261,7 +263,9 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
     for a, b in zip(pub_ids, pub_ids[1:], strict=False):
         ta, tb = by_type[a], by_type[b]
         if {ta, tb} <= set(PUBLIC_TYPES):
-            _add_door(plan, a, b, rng)
+            # open-plan living areas: a wide opening rather than a door now and then
+            wide = OPEN_PLAN_WIDTH if rng.random() < 0.45 else DOOR_MAX_WIDTH
+            _add_door(plan, a, b, rng, max_width=wide)
     # an en-suite door now and then
     priv_ids = [r.id for r in rooms if r.rect.y1 <= d_priv + 1e-9]
     for a, b in zip(priv_ids, priv_ids[1:], strict=False):
@@ -391,6 +395,38 @@ def exterior_walls(plan: FloorPlan, height: float) -> list[WallBox]:
         "e": Rect(b.x1, b.y0, b.x1 + t, b.y1),
     }
     return [WallBox(-1, r, 0.0, height, f"wall_ext_{k}") for k, r in rects.items()]
+
+
+def windows(plan: FloorPlan, rng: np.random.Generator) -> list[WallBox]:
+    """Windows on exterior walls: a frame 2 mm and a pane 4 mm proud of the room's wall skin."""
+    b = plan.bounds
+    out: list[WallBox] = []
+    t = WALL_HALF
+    for room in plan.rooms:
+        r = room.rect
+        sides = [("s", abs(r.y0 - b.y0) < 1e-6, r.width), ("n", abs(r.y1 - b.y1) < 1e-6, r.width),
+                 ("w", abs(r.x0 - b.x0) < 1e-6, r.depth), ("e", abs(r.x1 - b.x1) < 1e-6, r.depth)]
+        for side, exterior, length in sides:
+            if not exterior or length < 1.8 or room.type == "corridor" and rng.random() < 0.5:
+                continue
+            small = room.type == "bathroom"
+            hi = min(1.8, length - 0.8)
+            w = round(float(rng.uniform(0.5, 0.8) if small else rng.uniform(0.9, hi)), 2)
+            z0, z1 = (1.4, 2.0) if small else (round(float(rng.uniform(0.8, 1.0)), 2), 2.1)
+            c = round(float(rng.uniform(-0.15, 0.15)) * (length - w), 2)
+            cx, cy = r.center
+            for tag, proud, grow in (("windowframe", 0.002, 0.05), ("window", 0.004, 0.0)):
+                if side in ("s", "n"):
+                    y = r.y0 + t if side == "s" else r.y1 - t
+                    ya, yb = sorted((y, y + (proud if side == "s" else -proud)))
+                    rect = Rect(cx + c - w / 2 - grow, ya, cx + c + w / 2 + grow, yb)
+                else:
+                    x = r.x0 + t if side == "w" else r.x1 - t
+                    xa, xb = sorted((x, x + (proud if side == "w" else -proud)))
+                    rect = Rect(xa, cy + c - w / 2 - grow, xb, cy + c + w / 2 + grow)
+                out.append(WallBox(room.id, rect, z0 - grow, z1 + grow,
+                                   f"wall_r{room.id}_{side}_{tag}"))
+    return out
 
 
 def wall_boxes(plan: FloorPlan, height: float, door_height: float = 2.1) -> list[WallBox]:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from objnav_mj.scenes.floorplan import FloorPlan, Rect, exterior_walls, wall_boxes
+from objnav_mj.scenes.floorplan import FloorPlan, Rect, exterior_walls, wall_boxes, windows
 from objnav_mj.scenes.furniture import (
     LAMPSHADE_MATERIAL,
     MIRROR_MATERIAL,
@@ -132,6 +132,12 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
                   "mat_ceiling")
     for wb in wall_boxes(plan, CEILING_HEIGHT):
         _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, f"mat_wall_r{wb.room_id}")
+    spec.add_material(name="mat_window", rgba=[0.62, 0.8, 0.95, 1.0], emission=0.75,
+                      specular=0.5)
+    spec.add_material(name="mat_window_frame", rgba=[0.95, 0.95, 0.93, 1.0], emission=0.2)
+    for wb in windows(plan, rng):
+        mat = "mat_window_frame" if wb.name.endswith("frame") else "mat_window"
+        _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, mat)
     spec.add_material(name="mat_exterior", rgba=[0.7, 0.68, 0.64, 1.0], specular=0.0)
     for wb in exterior_walls(plan, CEILING_HEIGHT + 0.05):
         _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, "mat_exterior")
