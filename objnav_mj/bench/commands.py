@@ -97,7 +97,9 @@ def _run_options(fn: Any) -> Any:  # noqa: ANN401 - click decorator plumbing
         click.option("--vlm", default=None, help=f"VLM backend: {' | '.join(VLMS)} (prior)."),
         click.option("--vlm-base-url", default=None, help="OpenAI-compatible server URL."),
         click.option("--vlm-model", default=None, help="Model name on that server."),
-        click.option("--workers", type=int, default=None, help="Worker processes (1)."),
+        click.option(
+            "--workers", type=int, default=None, help="Worker processes (default: all CPUs)."
+        ),
         click.option("--max-episodes", type=int, default=None, help="Only the first K episodes."),
         click.option("--seed", type=int, default=None, help="Run seed (0)."),
         click.option("--executor", default=None, help="process (default) | ray."),

@@ -7,6 +7,7 @@ Precedence, lowest first: field defaults < `--config FILE.yaml` < command-line f
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any, Literal
 
@@ -37,7 +38,9 @@ class RunConfig(BaseModel):
     episodes_path: str | None = Field(None, description="episode file; default episodes/<split>")
     scenes_root: str | None = Field(None, description="root scene_id is relative to")
     max_episodes: int | None = Field(None, ge=1, description="first K episodes (file order)")
-    workers: int = Field(1, ge=1)
+    workers: int | None = Field(
+        None, ge=1, description="worker processes; default: the CPUs this process may use"
+    )
     executor: Executor = "process"
     ray_address: str | None = None
     save_steps: bool = True
@@ -50,6 +53,16 @@ class RunConfig(BaseModel):
     def agent_label(self) -> str:
         """full | frontier | random | oracle."""
         return "oracle" if self.oracle else self.agent.variant
+
+    @property
+    def resolved_workers(self) -> int:
+        """`workers`, or the number of CPUs available to this process when unset."""
+        if self.workers is not None:
+            return self.workers
+        try:
+            return max(len(os.sched_getaffinity(0)), 1)
+        except AttributeError:  # not on Linux
+            return max(os.cpu_count() or 1, 1)
 
     @property
     def uses_vlm(self) -> bool:

@@ -91,14 +91,15 @@ def run_ray(
     config: RunConfig,
     run_dir: Path,
     episodes: list[dict[str, Any]],
-    workers: int,
+    workers: int | None,
     address: str | None,
 ) -> Iterator[dict[str, Any]]:
     """Run episodes as Ray actor tasks (one simulator per actor) on an existing cluster.
 
     With `address` None, a Ray runtime already initialised in this process is used (or a local
     one is started). Workers write step files into `run_dir`, so on a multi-node cluster it
-    must be on a shared filesystem (or set save_steps=false).
+    must be on a shared filesystem (or set save_steps=false). `workers` None: one actor per
+    CPU of the cluster.
     """
     try:
         import ray
@@ -109,6 +110,9 @@ def run_ray(
 
     if not ray.is_initialized():
         ray.init(address=address, log_to_driver=False)
+    if workers is None:
+        workers = max(int(ray.cluster_resources().get("CPU", 1)), 1)
+    workers = min(workers, max(len(episodes), 1))
     remote_worker = ray.remote(num_cpus=1)(EpisodeWorker)
     cfg = config.model_dump(mode="python")
     actors = [remote_worker.remote(cfg, str(run_dir)) for _ in range(workers)]
@@ -132,6 +136,7 @@ def run_episodes(
     """Dispatch to the configured executor."""
     if config.executor == "ray":
         return run_ray(config, run_dir, episodes, config.workers, config.ray_address)
-    if config.workers == 1:
+    workers = min(config.resolved_workers, max(len(episodes), 1))
+    if workers == 1:
         return run_inline(config, run_dir, episodes)
-    return run_process_pool(config, run_dir, episodes, config.workers)
+    return run_process_pool(config, run_dir, episodes, workers)

@@ -22,7 +22,7 @@ from objnav_mj.bench.records import deterministic_view, read_records, read_step_
 from objnav_mj.bench.runner import run_benchmark
 from objnav_mj.cli import main
 
-FAST = ("sim.max_steps=30",)
+FAST = ("sim.max_steps=30", "sim.width=320", "sim.height=240")
 AGENT = ["--agent", "random"]
 
 

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Regenerate the reference results under results/<split>/ for the mini and val splits:
+# the default full agent (offline `prior` scorer) and the frontier / random baselines.
+#
+#   scripts/make_reference_results.sh            # both splits
+#   scripts/make_reference_results.sh mini       # one split
+#
+# Runs go to runs/reference-<split>/ (resumable: rerun after an interruption); only the small
+# files (config.yaml, episodes.jsonl, report tables) are copied into results/, not step files.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+splits=("$@")
+[ ${#splits[@]} -eq 0 ] && splits=(mini val)
+for split in "${splits[@]}"; do
+  runs="runs/reference-${split}"
+  objnav-bench ablate --preset baselines --split "${split}" --out "${runs}" --no-progress \
+    > /dev/null
+  dest="results/${split}"
+  mkdir -p "${dest}"
+  for run in full frontier random; do
+    mkdir -p "${dest}/${run}"
+    cp "${runs}/${run}/config.yaml" "${runs}/${run}/episodes.jsonl" "${dest}/${run}/"
+    objnav-bench report "${dest}/${run}" --out "${dest}/${run}/report" > /dev/null 2>&1
+  done
+  objnav-bench compare "${dest}/full" "${dest}/frontier" "${dest}/random" \
+    --out "${dest}" > /dev/null
+  echo "${dest}: written (summary.md, compare.csv, compare.tex, <run>/report/)"
+done
