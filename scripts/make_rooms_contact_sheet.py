@@ -1,8 +1,10 @@
 """Contact sheet docs/rooms.png: egocentric frames of every room type from generated houses.
 
-Each tile is a 640x480 agent-camera frame (0.88 m, HFOV 79 deg) scaled down, labelled with the
-room type and the target categories visible in it (read from the segmentation render, so the
-labels also exercise the geom tagging).  Usage:
+One row per room type, `--per-type` frames per row, each a 640x480 agent-camera frame (0.88 m,
+HFOV 79 deg) scaled down and labelled with the room type, the house seed and the target
+categories visible in it. The visible categories come from MuJoCo's segmentation render mapped
+through the geom names, so the labels also exercise the tagging convention. Among several
+candidate views per room the ones showing the most target pixels are kept. Usage:
 
     MUJOCO_GL=egl python scripts/make_rooms_contact_sheet.py --out docs/rooms.png
 """
@@ -10,7 +12,6 @@ labels also exercise the geom tagging).  Usage:
 from __future__ import annotations
 
 import argparse
-import math
 import tempfile
 from pathlib import Path
 
@@ -30,50 +31,56 @@ from objnav_mj.scenes.validate import load_model  # noqa: E402
 ROOM_ORDER = ["living_room", "kitchen", "dining_room", "bedroom", "bathroom", "office", "corridor"]
 
 
+def _label(tile: Image.Image, text: str) -> None:
+    draw = ImageDraw.Draw(tile)
+    font = ImageFont.load_default(size=17)
+    draw.rectangle([0, 0, tile.width, 24], fill=(0, 0, 0))
+    draw.text((6, 3), text, fill=(255, 255, 255), font=font)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("docs/rooms.png"))
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 5, 7])
-    ap.add_argument("--per-type", type=int, default=2)
-    ap.add_argument("--tile", type=int, default=480, help="tile width in pixels")
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(range(1, 9)))
+    ap.add_argument("--per-type", type=int, default=3)
+    ap.add_argument("--tile", type=int, default=448, help="tile width in pixels")
     args = ap.parse_args()
 
-    tiles: dict[str, list[Image.Image]] = {t: [] for t in ROOM_ORDER}
+    # room type -> candidates (score, seed, frame, visible targets)
+    cands: dict[str, list[tuple[int, int, np.ndarray, list[str]]]] = {t: [] for t in ROOM_ORDER}
     with tempfile.TemporaryDirectory() as tmp:
         for seed in args.seeds:
-            if all(len(v) >= args.per_type for v in tiles.values()):
-                break
             xml = write_house(seed, Path(tmp))
             model = load_model(xml)
             meta = load_metadata(xml.with_suffix(".json"))
             ego = EgoRenderer(model)
-            for view in room_views(model, meta, per_room=1, rng=np.random.default_rng(seed)):
-                if len(tiles[view.room_type]) >= args.per_type:
-                    continue
-                frame = Image.fromarray(ego.render(view.x, view.y, view.heading))
-                seen = [c for c in ego.visible_categories(view.x, view.y, view.heading)
-                        if c in TARGET_CATEGORIES]
-                label = f"{view.room_type.replace('_', ' ')} (house {seed})"
-                if seen:
-                    label += ": " + ", ".join(k.replace("_", " ") for k in seen)
-                th = int(args.tile * 3 / 4)
-                tile = frame.resize((args.tile, th), Image.Resampling.LANCZOS)
-                draw = ImageDraw.Draw(tile)
-                font = ImageFont.load_default(size=18)
-                draw.rectangle([0, 0, args.tile, 26], fill=(0, 0, 0))
-                draw.text((6, 3), label, fill=(255, 255, 255), font=font)
-                tiles[view.room_type].append(tile)
+            for view in room_views(model, meta, per_room=2, rng=np.random.default_rng(seed)):
+                seen = ego.visible_categories(view.x, view.y, view.heading)
+                targets = {c: n for c, n in seen.items() if c in TARGET_CATEGORIES}
+                score = len(targets) * 100000 + sum(targets.values()) // 10
+                frame = ego.render(view.x, view.y, view.heading)
+                cands.setdefault(view.room_type, []).append((score, seed, frame, sorted(targets)))
             ego.close()
-    ordered = [t for rt in ROOM_ORDER for t in tiles[rt]]
-    cols = 4
-    rows = math.ceil(len(ordered) / cols)
-    tw, th = args.tile, int(args.tile * 3 / 4)
-    sheet = Image.new("RGB", (cols * tw, rows * th), (20, 20, 20))
-    for i, tile in enumerate(ordered):
-        sheet.paste(tile, ((i % cols) * tw, (i // cols) * th))
+    tw, th = args.tile, args.tile * 3 // 4
+    rows = [rt for rt in ROOM_ORDER if cands.get(rt)]
+    sheet = Image.new("RGB", (args.per_type * tw, len(rows) * th), (20, 20, 20))
+    for r, rt in enumerate(rows):
+        chosen: list[tuple[int, int, np.ndarray, list[str]]] = []
+        for cand in sorted(cands[rt], key=lambda c: (-c[0], c[1])):
+            if sum(c[1] == cand[1] for c in chosen) < 1 or len(cands[rt]) <= args.per_type:
+                chosen.append(cand)
+            if len(chosen) == args.per_type:
+                break
+        for k, (_, seed, frame, targets) in enumerate(chosen):
+            tile = Image.fromarray(frame).resize((tw, th), Image.Resampling.LANCZOS)
+            text = f"{rt.replace('_', ' ')} (house {seed})"
+            if targets:
+                text += ": " + ", ".join(t.replace("_", " ") for t in targets)
+            _label(tile, text)
+            sheet.paste(tile, (k * tw, r * th))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     sheet.save(args.out, optimize=True)
-    print(f"wrote {args.out} ({len(ordered)} frames)")
+    print(f"wrote {args.out} ({len(rows)} room types x {args.per_type})")
 
 
 if __name__ == "__main__":

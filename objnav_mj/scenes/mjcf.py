@@ -28,6 +28,7 @@ CEILING_HEIGHT = 2.6
 FLOOR_THICKNESS = 0.05
 TEXTURE_SIZE = 64
 MAX_LIGHTS = 8  # MuJoCo's OpenGL renderer uses at most 8 lights
+FURNITURE_MATERIAL = "mat_furniture"  # matte finish; each geom's rgba sets its colour
 
 _GEOM = {
     "box": mujoco.mjtGeom.mjGEOM_BOX,
@@ -93,8 +94,7 @@ def _part_geom(body: mujoco.MjsBody, prefix: str, part: Part, collide: bool) -> 
         rgba=_r(part.rgba, 3), contype=1 if collide else 0, conaffinity=1 if collide else 0,
         group=1, **kwargs,
     )
-    if part.material:
-        geom.material = part.material
+    geom.material = part.material or FURNITURE_MATERIAL
 
 
 def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Generator,
@@ -114,6 +114,7 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
     vis.map.znear = 0.01
     spec.stat.extent = 10.0
 
+    spec.add_material(name=FURNITURE_MATERIAL, rgba=[1, 1, 1, 1], specular=0.15, shininess=0.25)
     spec.add_material(name="mat_ceiling", rgba=[0.96, 0.96, 0.95, 1.0], specular=0.0,
                       emission=0.35)
     spec.add_material(name=SCREEN_MATERIAL, rgba=[1, 1, 1, 1], emission=0.55, specular=0.6,
