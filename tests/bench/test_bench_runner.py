@@ -256,3 +256,40 @@ def test_ablate_runs_a_preset_resumably(tmp_path, mini_split):
     res = CliRunner().invoke(main, args, catch_exceptions=False)  # resume: nothing to do
     assert res.exit_code == 0
     assert (tmp_path / "abl" / "random" / "episodes.jsonl").stat().st_mtime_ns == mtime
+
+
+@pytest.mark.slow
+def test_openai_backend_over_loopback_counts_vlm_cost(tmp_path, mini_split):
+    from objnav_mj.vlm.backends.uniform import UniformBackend
+    from objnav_mj.vlm.server import start_server
+
+    server, _thread = start_server(UniformBackend(), model_name="llava-test")
+    try:
+        base = [
+            "--agent",
+            "full",
+            "--vlm",
+            "openai",
+            "--vlm-base-url",
+            server.base_url,
+            "--max-episodes",
+            "1",
+            "--workers",
+            "1",
+            "sim.max_steps=6",
+            "sim.width=320",
+            "sim.height=240",
+            *mini_split.overrides(),
+        ]
+        res = run_cli([*base, "--vlm-model", "not-served", "--out", str(tmp_path / "bad")])
+        assert res.exit_code == 2 and "'not-served' is not served" in res.stderr
+        assert not (tmp_path / "bad").exists()
+        res = run_cli([*base, "--vlm-model", "llava-test", "--out", str(tmp_path / "ok")])
+        assert res.exit_code == 0, res.output
+    finally:
+        server.shutdown()
+    (rec,) = read_records(tmp_path / "ok")
+    assert rec["vlm_calls"] >= 1 and rec["vlm_calls"] == server.requests_served
+    assert rec["vlm_latency_s"] > 0
+    exchanges = read_step_file(tmp_path / "ok", rec["episode_id"])["exchanges"]
+    assert len(exchanges) == rec["vlm_calls"]
