@@ -48,8 +48,10 @@ class ObjectNavEnv(gym.Env):
         scenes_root: Path | None = None,
         episodes: list[Episode] | None = None,
         render_mode: str | None = "rgb_array",
+        render_sensors: bool = True,
     ) -> None:
         self.config = config or SimConfig()
+        self.render_sensors = render_sensors  # False: blank images (oracle / metric checks)
         self.scenes_root = Path(scenes_root) if scenes_root is not None else data_root() / "scenes"
         self.episodes = list(episodes or [])
         self.render_mode = render_mode
@@ -174,7 +176,13 @@ class ObjectNavEnv(gym.Env):
     def _observe(self) -> dict[str, Any]:
         scene = self.world.scene
         scene.set_agent_pose(*self.position, self.heading)
-        rgb, depth, semantic = self._renderer.render(self.config.semantic)
+        c = self.config
+        if self.render_sensors:
+            rgb, depth, semantic = self._renderer.render(c.semantic)
+        else:
+            rgb = np.zeros((c.height, c.width, 3), np.uint8)
+            depth = np.zeros((c.height, c.width), np.float32)
+            semantic = None
         if semantic is None:
             semantic = np.full(depth.shape, -1, dtype=np.int32)
         rel = self.position - self.start_position

@@ -84,16 +84,19 @@ def run_oracle_episode(env: ObjectNavEnv, episode: Any, seed: int = 0) -> dict[s
     return out
 
 
-def evaluate_oracle(split: str, config: Any = None, limit: int | None = None) -> list[dict]:
-    """Per-episode oracle metrics on a frozen split (episodes/<split>.json.gz)."""
+def evaluate_oracle(split: str, config: Any = None, limit: int | None = None,
+                    render_sensors: bool = False) -> list[dict]:
+    """Per-episode oracle metrics on a frozen split (episodes/<split>.json.gz).
+
+    The oracle reads no images, so sensors are not rendered unless asked for.
+    """
     from objnav_mj.episodes.schema import load_episodes
     from objnav_mj.paths import data_root, episodes_file
     from objnav_mj.sim.config import SimConfig
 
     episodes = load_episodes(episodes_file(split))[:limit]
-    cfg = config or SimConfig()
-    cfg = cfg.model_copy(update={"semantic": False})
-    env = ObjectNavEnv(cfg, scenes_root=data_root() / "scenes")
+    env = ObjectNavEnv(config or SimConfig(), scenes_root=data_root() / "scenes",
+                       render_sensors=render_sensors)
     try:
         return [run_oracle_episode(env, ep) for ep in episodes]
     finally:

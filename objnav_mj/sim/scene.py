@@ -198,6 +198,11 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
     model.light_castshadow[:] = 0
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), config.width)
     model.vis.global_.offheight = max(int(model.vis.global_.offheight), config.height)
+    # coarser tessellation of primitives: per-draw vertex work dominates llvmpipe frame time
+    # (slices 16 / stacks 8 / 1 quad per box face roughly halves it at no visible cost)
+    model.vis.quality.numslices = min(int(model.vis.quality.numslices), 16)
+    model.vis.quality.numstacks = min(int(model.vis.quality.numstacks), 8)
+    model.vis.quality.numquads = 1
     model.vis.map.znear = 0.05 / max(model.stat.extent, 1e-6)
     model.vis.map.zfar = 50.0 / max(model.stat.extent, 1e-6)
     agent_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, AGENT_BODY)

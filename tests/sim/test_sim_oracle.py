@@ -3,11 +3,12 @@
 import shutil
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from objnav_mj.cli import main
 from objnav_mj.episodes.schema import load_episodes
-from objnav_mj.sim.oracle import run_oracle_episode
+from objnav_mj.sim.oracle import evaluate_oracle, run_oracle_episode
 
 
 def test_byo_scene_generates_episodes_and_oracle_succeeds(tmp_path, env):
@@ -30,3 +31,11 @@ def test_byo_scene_generates_episodes_and_oracle_succeeds(tmp_path, env):
     assert all(r["success"] == 1.0 for r in results), results
     assert np.mean([r["spl"] for r in results]) >= 0.9
     assert all(r["num_collisions"] == 0 for r in results)
+
+
+@pytest.mark.slow
+def test_oracle_solves_the_mini_split():
+    results = evaluate_oracle("mini")
+    assert len(results) == 10
+    assert all(r["success"] == 1.0 for r in results), [r for r in results if not r["success"]]
+    assert np.mean([r["spl"] for r in results]) >= 0.9
