@@ -86,6 +86,7 @@ class AgentConfig(BaseModel):
     hysteresis_margin: float = Field(0.06, ge=0)
     waypoint_reached_m: float = Field(0.4, gt=0)
     blacklist_radius_m: float = Field(0.6, gt=0)
+    patrol_when_explored: bool = True
     # planner
     plan_cell_m: float = Field(0.1, gt=0)
     plan_window_m: float = Field(24.0, gt=2)

@@ -86,6 +86,7 @@ class Agent:
         self.blacklist_cleared = False
         self.random_turns = 0
         self.random_dir = Action.TURN_LEFT
+        self.patrol_xy: tuple[float, float] | None = None
         # goal memory
         self.goal_xy: tuple[float, float] | None = None
         self.goal_confirm = 0
@@ -95,7 +96,8 @@ class Agent:
         self.goal_near_miss = 0
         self.goal_blacklist: list[tuple[float, float]] = []
         self.goal_in_view = False
-        self.compute_ms: list[float] = []
+        self.compute_ms: list[float] = []  # wall clock, VLM call excluded
+        self.cpu_ms: list[float] = []  # process CPU time, VLM call excluded
         self._ready = True
 
     # ------------------------------------------------------------------ step
@@ -104,31 +106,46 @@ class Agent:
         if not self._ready:
             raise RuntimeError("Agent.act called before Agent.reset")
         t0 = time.perf_counter()
+        c0 = time.process_time()
         cfg = self.config
         gps = np.asarray(obs.gps, dtype=np.float64).reshape(2)
         heading = float(np.asarray(obs.compass).reshape(-1)[0])
         blocked = self._judge_last_action(gps)
         self.stuck.observe(self.step, gps, blocked)
         patch = self.map.update(obs.depth, self.intrinsics, self.camera_height, gps, heading)
+        t_map = time.perf_counter()
         dets = [describe(d, obs.depth) for d in self.detector.detect(obs, self.rng)]
-        vlm_s, exchange_id, vlm_found = 0.0, None, None
+        t_det = time.perf_counter()
+        vlm_s, exchange_id, vlm_found, vlm_cpu = 0.0, None, None, 0.0
         if self.client is not None and self.step % cfg.vlm_every_n_steps == 0:
-            tv = time.perf_counter()
-            parsed, record = self.client.ask(obs.rgb, self._context(dets, gps, heading))
+            context = self._context(dets, gps, heading)
+            tv, cv = time.perf_counter(), time.process_time()
+            parsed, record = self.client.ask(obs.rgb, context)
             vlm_s = time.perf_counter() - tv
+            vlm_cpu += time.process_time() - cv
             exchange_id = record.get(
                 "exchange_id", record.get("id", len(self.client.exchanges) - 1)
             )
             vlm_found = parsed.found
             self.values.update(patch, parsed.scores, self.intrinsics.hfov, self.map.explored)
+        t_val = time.perf_counter()
         self._update_goal_memory(dets, obs, gps, heading, vlm_found)
         stuck_reason = None
         action = self._decide(gps, heading, blocked, patch)
         if isinstance(action, tuple):
             action, stuck_reason = action
         self._finish(action, gps, heading)
-        ms = (time.perf_counter() - t0 - vlm_s) * 1000.0
+        t_end = time.perf_counter()
+        ms = (t_end - t0 - vlm_s) * 1000.0
         self.compute_ms.append(ms)
+        self.cpu_ms.append((time.process_time() - c0 - vlm_cpu) * 1000.0)
+        self.last_timing = {
+            "map_ms": (t_map - t0) * 1e3,
+            "detector_ms": (t_det - t_map) * 1e3,
+            "value_map_ms": (t_val - t_det - vlm_s) * 1e3,
+            "policy_planning_ms": (t_end - t_val) * 1e3,
+            "vlm_ms": vlm_s * 1e3,
+        }
         self.step_records.append(
             StepRecord(
                 step=self.step - 1,
@@ -144,6 +161,7 @@ class Agent:
                 stuck=stuck_reason is not None,
                 stuck_reason=stuck_reason,
                 compute_ms=ms,
+                cpu_ms=self.cpu_ms[-1],
             )
         )
         return action
@@ -302,6 +320,7 @@ class Agent:
                 self.init_left -= 1
                 return Action.TURN_LEFT
             self.mode = "explore"
+            self.stuck.reset_window(self.step)  # the init turn is not a turn loop
         if self.mode == "backup":
             self._record_mode = "backup"
             if self.backup_queue:
@@ -375,12 +394,36 @@ class Agent:
         chosen = select_waypoint(frontiers, self.waypoint, cfg)
         if chosen is None:
             self.waypoint, self.waypoint_value, self.path = None, None, None
+            if cfg.patrol_when_explored and self.blacklist_cleared:
+                self._patrol(grid, gps)
             return
+        self.patrol_xy = None
         if self.waypoint is None or math.dist(chosen.xy, self.waypoint) > 0.5:
             self.stuck.waypoint_changed(self.step, chosen.xy)
         self.waypoint = chosen.xy
         self.waypoint_value = float(chosen.value)
         self.path = grid.path_to(chosen.waypoint)
+
+    def _patrol(self, grid: PlanGrid, gps: np.ndarray) -> None:
+        """Nothing left to explore: walk to random reachable places for another look (the
+        detector may have missed the target), instead of giving up with STOP."""
+        if self.patrol_xy is not None and math.dist(gps, self.patrol_xy) > 0.5:
+            cell = grid.to_cell(*self.patrol_xy)
+            if grid.inside(*cell) and np.isfinite(grid.dist[cell]):
+                self.waypoint = self.patrol_xy
+                self.path = grid.path_to(cell)
+                return
+        if self.goal_blacklist:
+            self.goal_blacklist.clear()
+        rr, cc = np.nonzero(np.isfinite(grid.dist) & (grid.dist >= 2.0))
+        if rr.size == 0:
+            self.patrol_xy = None
+            return
+        i = int(self.rng.integers(rr.size))
+        x, y = grid.to_xy(rr[i], cc[i])
+        self.patrol_xy = (float(x), float(y))
+        self.waypoint = self.patrol_xy
+        self.path = grid.path_to((int(rr[i]), int(cc[i])))
 
     def _path_blocked(self) -> bool:
         """Has a newly seen obstacle landed on the next 2 m of the path?"""
@@ -408,7 +451,7 @@ class Agent:
             or self._path_blocked()
         ):
             self._select_frontier(gps)
-            if self.waypoint is None and self.blacklist and not self.blacklist_cleared:
+            if self.waypoint is None and not self.blacklist_cleared:
                 self.blacklist.clear()
                 self.blacklist_cleared = True
                 self._select_frontier(gps)

@@ -21,7 +21,8 @@ class StepRecord:
     detections: list[dict] = field(default_factory=list)
     stuck: bool = False
     stuck_reason: str | None = None
-    compute_ms: float = 0.0  # agent work this step, VLM call excluded
+    compute_ms: float = 0.0  # agent work this step (wall clock), VLM call excluded
+    cpu_ms: float = 0.0  # the same in process CPU time (robust to a busy machine)
 
     def to_dict(self) -> dict:
         """JSON-able dict (plain floats, lists, strings)."""
@@ -41,4 +42,5 @@ class StepRecord:
             "stuck": bool(self.stuck),
             "stuck_reason": self.stuck_reason,
             "compute_ms": round(float(self.compute_ms), 3),
+            "cpu_ms": round(float(self.cpu_ms), 3),
         }

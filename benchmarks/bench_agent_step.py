@@ -1,0 +1,129 @@
+"""Per-step cost of the agent's own work (mapping, detector, value map, frontiers, planning).
+
+Rendering and the VLM call are excluded: the agent times itself (`StepRecord.compute_ms`
+subtracts the VLM call). The goal is set to a category that is not in the house, so the agent
+explores (and, once everything is seen, patrols) for the whole episode and the map keeps
+growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all episodes.
+
+    taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val.json.gz \
+        --scenes-root scenes -n 3
+    taskset -c 0 python benchmarks/bench_agent_step.py --source synthetic -n 1
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+from objnav_mj.agent import AgentConfig, make_agent  # noqa: E402
+from objnav_mj.agent.synthetic import room_world  # noqa: E402
+from objnav_mj.types import Action, CameraIntrinsics  # noqa: E402
+from objnav_mj.vlm.config import VLMConfig  # noqa: E402
+from objnav_mj.vlm.factory import make_backend  # noqa: E402
+
+ABSENT = "absent_object"
+
+
+def run_env(args: argparse.Namespace, agent) -> list[list[dict]]:  # noqa: ANN001
+    """Episodes through the real env; returns per-episode lists of per-step timings."""
+    from objnav_mj.episodes.schema import load_episodes
+    from objnav_mj.sim.config import SimConfig
+    from objnav_mj.sim.env import ObjectNavEnv
+
+    episodes = load_episodes(args.episodes)[:: max(args.stride, 1)][: args.n]
+    env = ObjectNavEnv(SimConfig(max_steps=args.steps), scenes_root=args.scenes_root)
+    out = []
+    for i, ep in enumerate(episodes):
+        obs, _ = env.reset(options={"episode": ep})
+        agent.reset(ABSENT, env.intrinsics, env.config.camera_height, seed=args.seed + i)
+        steps, done = [], False
+        while not done:
+            action = agent.act(env.agent_observation(obs))
+            steps.append({"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing})
+            obs, _, term, trunc, _ = env.step(int(action))
+            done = term or trunc or action == Action.STOP
+        out.append(steps)
+        print(f"episode {ep.episode_id}: {len(steps)} steps", flush=True)
+    env.close()
+    return out
+
+
+def run_synthetic(args: argparse.Namespace, agent) -> list[list[dict]]:  # noqa: ANN001
+    """The two-room box world at 640x480 (slow to ray-cast, but needs no MuJoCo)."""
+    intr = CameraIntrinsics(640, 480, math.radians(79.0), 0.5, 5.0)
+    out = []
+    for i in range(args.n):
+        world = room_world(intr, with_goal=False)
+        agent.reset(ABSENT, intr, world.camera_height, seed=args.seed + i)
+        steps = []
+        for _ in range(args.steps):
+            action = agent.act(world.observe(ABSENT))
+            steps.append({"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing})
+            if action == Action.STOP:
+                break
+            world.step(action)
+        out.append(steps)
+        print(f"synthetic run {i}: {len(steps)} steps", flush=True)
+    return out
+
+
+def window(runs: list[list[dict]], lo: int, hi: int, key: str = "ms") -> list[float]:
+    """Values of `key` at step indices lo..hi (1-based, inclusive) of every run."""
+    return [s[key] for r in runs for s in r[lo - 1 : hi]]
+
+
+def main() -> None:
+    """Run, then print the medians."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--source", choices=["env", "synthetic"], default="env")
+    ap.add_argument("--episodes", type=Path, default=None)
+    ap.add_argument("--scenes-root", type=Path, default=None)
+    ap.add_argument("-n", type=int, default=3)
+    ap.add_argument("--stride", type=int, default=1)
+    ap.add_argument("--steps", type=int, default=500)
+    ap.add_argument("--variant", default="full")
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    cfg = AgentConfig(variant=args.variant)
+    vlm = make_backend(VLMConfig(backend="prior")) if args.variant == "full" else None
+    agent = make_agent(cfg, vlm)
+    t0 = time.perf_counter()
+    if args.source == "env":
+        if args.episodes is None or args.scenes_root is None:
+            ap.error("--source env needs --episodes and --scenes-root")
+        runs = run_env(args, agent)
+    else:
+        runs = run_synthetic(args, agent)
+    all_ms = window(runs, 1, 10**6)
+    print(
+        f"cpu affinity: {sorted(os.sched_getaffinity(0))}; variant {args.variant}; "
+        f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
+    )
+    for key in ("map_ms", "detector_ms", "value_map_ms", "policy_planning_ms"):
+        print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
+    for key, label in (("ms", "wall clock"), ("cpu", "process CPU time")):
+        v = window(runs, 1, 10**6, key)
+        print(
+            f"per-step agent work ({label}): median {np.median(v):.2f} ms, "
+            f"mean {np.mean(v):.2f} ms, p90 {np.percentile(v, 90):.2f} ms"
+        )
+        s50 = window(runs, 41, 60, key)
+        s450 = window(runs, 441, 460, key)
+        if s50:
+            print(f"  step 50 (median of steps 41-60):   {np.median(s50):.2f} ms")
+        if s450:
+            print(f"  step 450 (median of steps 441-460): {np.median(s450):.2f} ms")
+            print(f"  ratio step450 / step50: {np.median(s450) / np.median(s50):.2f}")
+        else:
+            print("  no run reached step 441; no step-450 figure")
+
+
+if __name__ == "__main__":
+    main()
