@@ -1,0 +1,137 @@
+"""Replay a recorded episode frame by frame: what the agent saw and the map the VLM was shown.
+
+The run directory keeps poses, not pixels. The egocentric RGB-D of step t is re-rendered with
+the simulator's own renderer (`objnav_mj.sim.renderer.EgoRenderer`, the same scene compile and
+camera) at the recorded pose `infos[t]`; nothing is stepped or re-decided. The agent's obstacle
+map is rebuilt by feeding those depth frames to the agent's `ObstacleMap` with the same gps /
+compass the simulator produced (recomputed from the recorded pose exactly as the env does, since
+the step records round them), and the VLM's map image is re-drawn from it with
+`objnav_mj.vlm.map_image.render_map_image`. Each exchange records the sha256 of the images it
+sent, so `ReplayFrame.rgb_matches` / `map_matches` say whether the replay is pixel-exact.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from objnav_mj.bench.viz.loading import EpisodeView
+
+MAP_IMAGE_SIZE = 336
+"""The VLM client's default map image size (VLMClient.map_size)."""
+
+
+@dataclass
+class ReplayFrame:
+    """One agent step: the observation it acted on, its map image, record and VLM exchange."""
+
+    step: int
+    rgb: np.ndarray
+    map_image: np.ndarray
+    record: dict[str, Any]
+    info: dict[str, Any]
+    exchange: dict[str, Any] | None
+    rgb_matches: bool | None  # None: no exchange hash to compare with
+    map_matches: bool | None
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class EpisodeReplay:
+    """Re-renders one episode's observations and rebuilds the agent's obstacle map."""
+
+    def __init__(self, view: EpisodeView, map_size: int = MAP_IMAGE_SIZE) -> None:
+        from objnav_mj.agent.mapping import ObstacleMap
+        from objnav_mj.gl import select_gl_backend
+
+        select_gl_backend()
+        from objnav_mj.sim.renderer import EgoRenderer
+        from objnav_mj.sim.scene import load_scene
+        from objnav_mj.types import CameraIntrinsics
+
+        self.view = view
+        self.map_size = map_size
+        c = view.config.sim
+        self.scene = load_scene(view.scene_xml, c)
+        self.renderer = EgoRenderer(c.width, c.height, c.min_depth, c.max_depth)
+        self.renderer.set_scene(self.scene)
+        self.intrinsics = CameraIntrinsics(c.width, c.height, c.hfov, c.min_depth, c.max_depth)
+        self.camera_height = float(c.camera_height)
+        self.agent_config = view.config.agent
+        self.map = ObstacleMap(self.agent_config)
+        ep = view.episode
+        self.start = np.array(ep.start_position[:2], dtype=np.float64)
+        self.start_heading = _wrap(ep.start_heading)
+
+    def observe(self, info: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """(rgb, depth, gps, compass) at a recorded pose, as the simulator produced them."""
+        x, y = (float(v) for v in info["position"][:2])
+        heading = float(info["heading"])
+        self.scene.set_agent_pose(x, y, heading)
+        rgb, depth, _ = self.renderer.render(semantic=False)
+        rel = np.array([x, y]) - self.start
+        cs, sn = math.cos(self.start_heading), math.sin(self.start_heading)
+        gps = np.array([cs * rel[0] + sn * rel[1], -sn * rel[0] + cs * rel[1]], np.float32)
+        compass = float(np.float32(_wrap(heading - self.start_heading)))
+        return rgb, depth, gps.astype(np.float64), compass
+
+    def _context(self, gps: np.ndarray, compass: float, step: int) -> Any:  # noqa: ANN401
+        """The PerceptionContext map part, cropped as the agent's policy does."""
+        from objnav_mj.agent.policy import CONTEXT_HALF_M
+        from objnav_mj.vlm.base import PerceptionContext
+
+        frame = self.map.frame
+        half = int(CONTEXT_HALF_M * frame.cells_per_metre)
+        ar, ac = frame.to_cell(gps[0], gps[1])
+        grid = self.map.semantic_grid(
+            int(ar) - half, int(ar) + half + 1, int(ac) - half, int(ac) + half + 1
+        )
+        return PerceptionContext(
+            target=self.view.episode.object_category,
+            obstacle_map=grid,
+            agent_cell=(half, half),
+            agent_heading=compass,
+            cells_per_metre=frame.cells_per_metre,
+            step=step,
+        )
+
+    def frames(self) -> Iterator[ReplayFrame]:
+        """One ReplayFrame per agent step, in order."""
+        from objnav_mj.vlm.images import image_sha256
+        from objnav_mj.vlm.map_image import render_map_image
+
+        cfg = self.agent_config
+        infos = self.view.infos
+        prev: tuple[str, np.ndarray, float] | None = None
+        for t, record in enumerate(self.view.agent_steps):
+            info = infos[min(t, len(infos) - 1)]
+            rgb, depth, gps, compass = self.observe(info)
+            if prev is not None and prev[0] == "MOVE_FORWARD":
+                if float(np.hypot(*(gps - prev[1]))) < cfg.blocked_move_m:
+                    self.map.mark_blocked(prev[1], prev[2], cfg.forward_step)
+            self.map.update(depth, self.intrinsics, self.camera_height, gps, compass)
+            map_image = render_map_image(self._context(gps, compass, t), size=self.map_size)
+            exchange = self.view.exchange_for_step(record)
+            hashes = list((exchange or {}).get("image_sha256") or [])
+            rgb_ok = (image_sha256(rgb) == hashes[0]) if hashes else None
+            map_ok = (image_sha256(map_image) == hashes[1]) if len(hashes) > 1 else None
+            yield ReplayFrame(t, rgb, map_image, record, info, exchange, rgb_ok, map_ok)
+            prev = (str(record.get("action")), gps, compass)
+
+    def final_map(self) -> dict[str, np.ndarray]:
+        """The rebuilt obstacle / explored layers, cropped like the run's map snapshot."""
+        r0, r1, c0, c1 = self.map.explored_bounds()
+        return {
+            "obstacle": self.map.obstacle[r0:r1, c0:c1].copy(),
+            "explored": self.map.explored[r0:r1, c0:c1].copy(),
+        }
+
+    def close(self) -> None:
+        """Free the renderer's scene resources."""
+        self.renderer.close()
