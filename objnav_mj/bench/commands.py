@@ -151,6 +151,8 @@ def run(
         summary = run_benchmark(config, out, progress=not no_progress)
     except _input_errors() as exc:
         _fail(_one_line(exc))
+    except KeyboardInterrupt:
+        _fail("interrupted; finished episodes are kept, rerun the same command to resume", 130)
     except EpisodeFailed as exc:
         _fail(f"{exc} (finished episodes are kept; rerun to resume)", code=1)
     click.echo(
@@ -279,6 +281,8 @@ def ablate(
         md = run_preset(spec, out, flags, overrides, subset, progress=not no_progress)
     except _input_errors() as exc:
         _fail(_one_line(exc))
+    except KeyboardInterrupt:
+        _fail("interrupted; finished episodes are kept, rerun the same command to resume", 130)
     except EpisodeFailed as exc:
         _fail(f"{exc} (finished episodes are kept; rerun to resume)", code=1)
     click.echo(md.read_text())
