@@ -64,7 +64,7 @@ def deterministic_view(record: dict[str, Any]) -> dict[str, Any]:
 
 
 def read_records(run_dir: Path, repair: bool = False) -> list[dict[str, Any]]:
-    """All complete records of a run; with `repair`, cut off a half-written last line.
+    """All complete records of a run; a half-written last line is skipped (`repair`: cut off).
 
     A partial last line (bytes after the final newline) is what a killed writer leaves; a broken
     line that does end in a newline means the file was edited or corrupted and is an error.
@@ -74,9 +74,10 @@ def read_records(run_dir: Path, repair: bool = False) -> list[dict[str, Any]]:
         return []
     data = path.read_bytes()
     good_end = data.rfind(b"\n") + 1  # whole lines end with the newline written last
-    if good_end < len(data):
-        if not repair:
-            raise RecordsError(f"{path}: the last line is half-written (run again to repair)")
+    if good_end < len(data) and not repair:
+        # a run still writing, or a killed one: readers ignore it, the next run repairs it
+        log.warning("%s: ignoring a half-written last line (a rerun repairs it)", path)
+    elif good_end < len(data):
         log.warning("%s: removing a half-written last line (%d bytes)", path, len(data) - good_end)
         with open(path, "r+b") as fh:
             fh.truncate(good_end)

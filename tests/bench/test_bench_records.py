@@ -49,8 +49,8 @@ def test_half_written_last_line_is_repaired(tmp_path):
     path = tmp_path / "episodes.jsonl"
     whole = path.read_bytes()
     path.write_bytes(whole + b'{"episode_id": "c", "succ')
-    with pytest.raises(RecordsError, match="half-written"):
-        read_records(tmp_path)
+    assert [r["episode_id"] for r in read_records(tmp_path)] == ["a", "b"]  # readers skip it
+    assert path.read_bytes() != whole  # ... without touching the file
     got = read_records(tmp_path, repair=True)
     assert [r["episode_id"] for r in got] == ["a", "b"]
     assert path.read_bytes() == whole  # truncated back to the last whole line
