@@ -53,6 +53,18 @@ def main() -> None:
     i = iter(range(10**9))
     t = _per_call(lambda: parse_response(texts[next(i) % len(texts)]), 2000)
     print(f"parse_response (corpus of {len(texts)}): {t * 1e6:.0f} us/call")
+    adversarial = {
+        "repeated section headers": "Scores " * 3000,
+        "repeated labels": "part of the house " * 1500,
+        "label then dashes": "Go forward " + "- " * 10000,
+        "label, 20k spaces, value": "Go forward" + " " * 20000 + "0.5",
+        "repeated prose cue": "in a " * 4000,
+    }
+    worst = max(
+        (_per_call(lambda t=t: parse_response(t), 3), name) for name, t in adversarial.items()
+    )
+    print(f"parse_response worst of {len(adversarial)} 20k-char adversarial inputs: "
+          f"{worst[0] * 1e3:.0f} ms ({worst[1]})")
     t = _per_call(lambda: render_map_image(ctx), 300)
     print(f"render_map_image 400x400 cells -> 336x336: {t * 1e3:.2f} ms/call")
     prior = PriorBackend()

@@ -84,7 +84,7 @@ _SCORE_RE = re.compile(
     re.IGNORECASE,
 )
 _SECTION_RE = re.compile(
-    r"(?:probability\s+scores?|action\s+scores?|\bscores?\b|probabilities)[^\n:]*[:\n]",
+    r"(?:probability\s+scores?|action\s+scores?|\bscores?\b|probabilities)[^\n:]{0,80}[:\n]",
     re.IGNORECASE,
 )
 _ACTION_PHRASES: tuple[tuple[str, str], ...] = (

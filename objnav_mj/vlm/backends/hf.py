@@ -86,6 +86,7 @@ class HFBackend:
             inputs = self.processor(
                 images=pil or None, text=self._text(prompt, len(pil)), return_tensors="pt"
             ).to(self.device)
+            inputs = inputs.to(self.net.dtype)  # floating tensors only (pixel_values)
             torch.manual_seed(self.seed)
             with torch.inference_mode():
                 out = self.net.generate(
