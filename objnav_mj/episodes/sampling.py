@@ -9,10 +9,12 @@ from pathlib import Path
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
+from scipy.spatial import cKDTree
 
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.config import SimConfig
+from objnav_mj.sim.oracle import plan_actions
 from objnav_mj.sim.world import World
 from objnav_mj.types import TARGET_CATEGORIES
 
@@ -92,6 +94,7 @@ def sample_scene_episodes(
         cat = order[j % len(order)]
         cells, field = candidates[cat]
         vps = np.concatenate([np.asarray(g.view_points)[:, :2] for g in goals[cat]])
+        vp_tree = cKDTree(vps)
         for _ in range(sampling.max_tries):
             cell = cells[int(rng.integers(len(cells)))]
             xy = grid.cell_to_world(cell)
@@ -101,6 +104,8 @@ def sample_scene_episodes(
             if ratio < sampling.min_ratio or agent_collides(world.scene, xy[0], xy[1], 0.0):
                 continue
             yaw = float(rng.uniform(-math.pi, math.pi))
+            if not plan_actions(world, field, vp_tree, xy, yaw, world.config):
+                continue  # reachable on the grid but not with the discrete actions
             episodes.append(Episode(
                 episode_id=f"{stem}_{j:03d}", scene_id=scene_id,
                 start_position=(float(xy[0]), float(xy[1]), z),

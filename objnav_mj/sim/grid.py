@@ -6,7 +6,8 @@ than `agent_radius + cell` from every obstacle cell. Obstacles are the footprint
 geoms (not floor/ceiling/agent) whose z extent meets the agent's obstacle band
 [obstacle_min_height, agent_height] above the floor. The extra cell of clearance makes the grid
 conservative with respect to MuJoCo's exact collision test of the agent cylinder, so a
-navigable cell centre is always a collision-free agent position.
+navigable cell centre is always a collision-free agent position. A morphological opening
+(disk of radius 2 cells) then removes passages too thin for the discrete agent.
 """
 
 from __future__ import annotations
@@ -132,5 +133,9 @@ def build_navigable_grid(
     grid.obstacle = grid.rasterise(obstacles)
     free = grid.floor & ~grid.obstacle
     clearance = ndimage.distance_transform_edt(free) * c
-    grid.navigable = clearance > config.agent_radius + c
+    navigable = clearance > config.agent_radius + c
+    # drop slivers and pinch points narrower than ~5 cells: fast marching would route through
+    # them, but an agent moving in 0.25 m steps cannot
+    disk = np.hypot(*np.mgrid[-2:3, -2:3]) <= 2.0
+    grid.navigable = ndimage.binary_opening(navigable, structure=disk)
     return grid

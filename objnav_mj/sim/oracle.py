@@ -1,73 +1,142 @@
 """Oracle agent: follows the geodesic shortest path with the discrete actions, then STOPs.
 
-It reads privileged state (position, heading, the goal's geodesic field) from the env, so it
-lives in `sim`, never in `agent`. Each step it evaluates the landing point of a forward step
-for each reachable heading (the current one and +-k turns) and picks the one with the lowest
-geodesic distance to the goal; it turns towards that heading, or moves forward if already
-facing it. When the agent stands where STOP succeeds, it STOPs.
+It reads privileged state (position, heading, the goal's geodesic field and view points) from
+the env, so it lives in `sim`, never in `agent`. It plans with A* over the agent's own action
+lattice (position, heading index) - MOVE_FORWARD lands where the env would put it, turns
+change the heading index - using the navigable grid (conservative with respect to MuJoCo's
+collision test) for valid moves and the geodesic field as the heuristic. The goal is any pose
+within the success distance of a goal view point. If an executed step ends somewhere else
+than planned (a collision), it replans from where the agent really is.
 """
 
 from __future__ import annotations
 
+import heapq
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from objnav_mj.sim.env import ObjectNavEnv, wrap_angle
+from objnav_mj.sim.env import ObjectNavEnv
 from objnav_mj.types import Action
+
+_TURN_COST = 0.01  # metres-equivalent per turn: shortest path first, fewest turns second
+_MAX_EXPANSIONS = 300_000
 
 
 class OracleAgent:
-    """Shortest-path follower on the env's privileged geodesic field."""
+    """Shortest-path follower on the env's privileged state."""
 
     def __init__(self, env: ObjectNavEnv) -> None:
         self.env = env
-        self._visited: dict[tuple[int, int, int], int] = {}
+        self._plan: list[tuple[Action, tuple[float, float], float]] = []
 
     def reset(self, *args: Any, **kwargs: Any) -> None:
-        """Forget the previous episode (same signature shape as agents; arguments unused)."""
-        self._visited = {}
-
-    def _cost(self, xy: np.ndarray) -> float:
-        env = self.env
-        return env.world.geodesic(env._goal_field, xy)
+        """Forget the previous plan (same call shape as agents; arguments unused)."""
+        self._plan = []
 
     def act(self, obs: Any = None) -> Action:
         """Next action from privileged state; `obs` is ignored."""
         env = self.env
         if env.is_success_pose():
             return Action.STOP
-        c = env.config
-        turn = c.turn_angle
-        n_turns = max(1, int(round(math.pi / turn)))
-        here = self._cost(env.position)
-        best: tuple[float, int] | None = None
-        for k in range(-n_turns, n_turns + 1):
-            heading = env.heading + k * turn
-            step = np.array([math.cos(heading), math.sin(heading)]) * c.forward_step
-            # sample along the step so that a path never cuts through an obstacle corner
-            pts = [env.position + step * f for f in (0.5, 1.0)]
-            if not all(env.world.grid.is_navigable(p)[()] for p in pts):
-                continue
-            cost = self._cost(pts[-1]) + 1e-3 * abs(k)
-            cell = tuple(env.world.grid.world_to_cell(pts[-1])) + (k % (2 * n_turns),)
-            cost += 0.05 * self._visited.get(cell, 0)
-            if best is None or cost < best[0]:
-                best = (cost, k)
-        if best is None or (best[0] >= here and self._near_goal()):
-            return Action.STOP
-        k = best[1]
-        if k == 0:
-            key = tuple(env.world.grid.world_to_cell(env.position)) + (0,)
-            self._visited[key] = self._visited.get(key, 0) + 1
-            return Action.MOVE_FORWARD
-        return Action.TURN_LEFT if k > 0 else Action.TURN_RIGHT
+        if self._plan:
+            # drop the step just executed if the agent is where the plan put it
+            _, expect_xy, expect_h = self._plan[0]
+            if np.allclose(env.position, expect_xy, atol=1e-6) and abs(
+                math.remainder(env.heading - expect_h, 2 * math.pi)) < 1e-6:
+                self._plan.pop(0)
+            else:
+                self._plan = []
+        if not self._plan:
+            self._plan = self._search()
+            if not self._plan:
+                return Action.STOP  # no path: give up where we are
+        return self._plan[0][0]
 
-    def _near_goal(self) -> bool:
+    def _search(self) -> list[tuple[Action, tuple[float, float], float]]:
         env = self.env
-        d, _ = env._goal_tree.query(env.position)
-        return float(d) <= env.config.success_distance * 1.5
+        return plan_actions(env.world, env._goal_field, env._goal_tree, env.position,
+                            env.heading, env.config)
+
+def plan_actions(world: Any, field: np.ndarray, tree: Any, position: np.ndarray,
+                 heading: float, cfg: Any) -> list[tuple[Action, tuple[float, float], float]]:
+    """A* over (position, heading index) from a pose to any pose within the success distance
+    of a goal view point; returns [(action, xy after, heading after), ...] ([] if none)."""
+    grid = world.grid
+    nav = grid.navigable
+    rows, cols = nav.shape
+    x0, y0 = grid.origin
+    cs = grid.cell_size
+    n_head = int(round(2 * math.pi / cfg.turn_angle))
+    step = cfg.forward_step
+    h0 = float(heading)
+    dirs = [(math.cos(h0 + k * cfg.turn_angle) * step, math.sin(h0 + k * cfg.turn_angle) * step)
+            for k in range(n_head)]
+    succ = cfg.success_distance - 1e-6
+
+    def cell(x: float, y: float) -> tuple[int, int]:
+        return int(math.floor((y - y0) / cs)), int(math.floor((x - x0) / cs))
+
+    def free(x: float, y: float) -> bool:
+        r, c = cell(x, y)
+        return 0 <= r < rows and 0 <= c < cols and bool(nav[r, c])
+
+    def heuristic(x: float, y: float) -> float:
+        r, c = cell(x, y)
+        if 0 <= r < rows and 0 <= c < cols and nav[r, c]:
+            return float(field[r, c])
+        return world.geodesic(field, np.array([x, y]))
+
+    sx, sy = float(position[0]), float(position[1])
+    h = heuristic(sx, sy)
+    if not math.isfinite(h):
+        return []
+    counter = 0
+    frontier = [(h, counter, 0.0, (sx, sy, 0))]
+    start_key = (*cell(sx, sy), 0)
+    parent: dict[tuple, tuple | None] = {start_key: None}
+    pose_of: dict[tuple, tuple[float, float, int, Action | None]] = {start_key: (sx, sy, 0, None)}
+    best_g: dict[tuple, float] = {start_key: 0.0}
+    expansions = 0
+    while frontier and expansions < _MAX_EXPANSIONS:
+        _, _, g, (x, y, k) = heapq.heappop(frontier)
+        key = (*cell(x, y), k)
+        if g > best_g.get(key, math.inf) + 1e-12:
+            continue
+        expansions += 1
+        if heuristic(x, y) < 0.5 and tree.query([x, y])[0] <= succ:
+            return _unwind(key, parent, pose_of, h0, cfg.turn_angle)
+        moves = [(Action.TURN_LEFT, x, y, (k + 1) % n_head, _TURN_COST),
+                 (Action.TURN_RIGHT, x, y, (k - 1) % n_head, _TURN_COST)]
+        dx, dy = dirs[k]
+        nx, ny = x + dx, y + dy
+        if free(nx, ny) and free(x + dx / 2, y + dy / 2):
+            moves.append((Action.MOVE_FORWARD, nx, ny, k, step))
+        for action, mx, my, mk, cost in moves:
+            mkey = (*cell(mx, my), mk)
+            ng = g + cost
+            if ng + 1e-12 < best_g.get(mkey, math.inf):
+                hm = heuristic(mx, my)
+                if not math.isfinite(hm):
+                    continue
+                best_g[mkey] = ng
+                parent[mkey] = key
+                pose_of[mkey] = (mx, my, mk, action)
+                counter += 1
+                heapq.heappush(frontier, (ng + hm, counter, ng, (mx, my, mk)))
+    return []
+
+
+def _unwind(key: tuple, parent: dict, pose_of: dict, h0: float,
+            turn: float) -> list[tuple[Action, tuple[float, float], float]]:
+    out = []
+    while parent[key] is not None:
+        x, y, k, action = pose_of[key]
+        out.append((action, (x, y), h0 + k * turn))
+        key = parent[key]
+    return out[::-1]
 
 
 def run_oracle_episode(env: ObjectNavEnv, episode: Any, seed: int = 0) -> dict[str, Any]:
@@ -85,22 +154,20 @@ def run_oracle_episode(env: ObjectNavEnv, episode: Any, seed: int = 0) -> dict[s
 
 
 def evaluate_oracle(split: str, config: Any = None, limit: int | None = None,
-                    render_sensors: bool = False) -> list[dict]:
-    """Per-episode oracle metrics on a frozen split (episodes/<split>.json.gz).
+                    render_sensors: bool = False, root: Path | None = None) -> list[dict]:
+    """Per-episode oracle metrics on a frozen split (episodes/<split>.json.gz under root).
 
     The oracle reads no images, so sensors are not rendered unless asked for.
     """
     from objnav_mj.episodes.schema import load_episodes
-    from objnav_mj.paths import data_root, episodes_file
+    from objnav_mj.paths import data_root
     from objnav_mj.sim.config import SimConfig
 
-    episodes = load_episodes(episodes_file(split))[:limit]
-    env = ObjectNavEnv(config or SimConfig(), scenes_root=data_root() / "scenes",
+    base = Path(root) if root is not None else data_root()
+    episodes = load_episodes(base / "episodes" / f"{split}.json.gz")[:limit]
+    env = ObjectNavEnv(config or SimConfig(), scenes_root=base / "scenes",
                        render_sensors=render_sensors)
     try:
         return [run_oracle_episode(env, ep) for ep in episodes]
     finally:
         env.close()
-
-
-__all__ = ["OracleAgent", "evaluate_oracle", "run_oracle_episode", "wrap_angle"]
