@@ -23,6 +23,8 @@ FABRICS = [(0.22, 0.33, 0.55), (0.58, 0.24, 0.20), (0.33, 0.45, 0.30), (0.50, 0.
            (0.68, 0.56, 0.40), (0.20, 0.21, 0.24), (0.58, 0.33, 0.48), (0.15, 0.42, 0.45)]
 PAINTS = [(0.93, 0.93, 0.91), (0.85, 0.86, 0.88), (0.25, 0.27, 0.30), (0.60, 0.68, 0.72),
           (0.78, 0.73, 0.64), (0.40, 0.48, 0.38)]
+COVERS = [(0.30, 0.42, 0.65), (0.70, 0.35, 0.30), (0.45, 0.60, 0.42), (0.80, 0.72, 0.55),
+          (0.62, 0.45, 0.65), (0.85, 0.85, 0.80), (0.35, 0.60, 0.62)]
 METALS = [(0.72, 0.73, 0.75), (0.55, 0.56, 0.58), (0.18, 0.18, 0.20)]
 CERAMIC = (0.95, 0.95, 0.94)
 GREENS = [(0.16, 0.45, 0.16), (0.22, 0.52, 0.20), (0.12, 0.36, 0.14), (0.30, 0.55, 0.22)]
@@ -196,7 +198,7 @@ def bed(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     hw, hl = w / 2, length / 2
     wood = _c(rng, WOODS)
     sheet = _c(rng, [(0.95, 0.95, 0.93), (0.85, 0.88, 0.92), (0.93, 0.9, 0.82)], 0.02)
-    cover = _c(rng, FABRICS)
+    cover = _c(rng, COVERS)
     frame_top = _u(rng, 0.25, 0.32)
     mat_top = frame_top + _u(rng, 0.18, 0.24)
     head_top = _u(rng, 0.95, 1.25)
@@ -348,8 +350,17 @@ def cabinet(rng: np.random.Generator, variant: str = "storage") -> FurnitureMode
 def counter(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     w = round(0.6 * int(rng.integers(2, 5)), 2)
     body = _c(rng, PAINTS + WOODS[:3])
-    return _fronted_box("counter", variant, rng, w, 0.62, 0.91, body, int(w / 0.6), 0.1,
-                        top=_c(rng, STONE))
+    model = _fronted_box("counter", variant, rng, w, 0.62, 0.91, body, int(w / 0.6), 0.1,
+                         top=_c(rng, STONE))
+    if rng.random() < 0.7:  # wall cupboards above the worktop
+        hw, hd = w / 2, 0.31
+        z0, z1 = _u(rng, 1.45, 1.55), _u(rng, 2.05, 2.2)
+        model.parts += [
+            box("upper", -hw, -hd, z0, hw, -hd + 0.33, z1, body),
+            box("upperfront", -hw + 0.01, -hd + 0.33, z0 + 0.01, hw - 0.01, -hd + 0.35, z1 - 0.01,
+                _shade(body, 1.08)),
+        ]
+    return model
 
 
 def sink(rng: np.random.Generator, variant: str = "kitchen") -> FurnitureModel:
@@ -435,6 +446,12 @@ def stove(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     for k, (sx, sy) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
         parts.append(cyl(f"burner{k}", sx * hw * 0.5, sy * 0.14, 0.905, 0.08 if k % 2 else 0.06,
                          0.006, (0.3, 0.3, 0.32, 1.0)))
+    if rng.random() < 0.6:  # extractor hood and its chimney
+        metal = _c(rng, METALS[:2])
+        parts += [
+            box("hood", -hw, -hd, 1.5, hw, -hd + 0.45, 1.62, metal),
+            box("chimney", -0.13, -hd, 1.62, 0.13, -hd + 0.25, 2.5, metal),
+        ]
     return FurnitureModel("stove", variant, parts)
 
 
@@ -511,10 +528,13 @@ def lamp(rng: np.random.Generator, variant: str = "floor") -> FurnitureModel:
 
 
 def rug(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d = _u(rng, 1.4, 2.4), _u(rng, 1.0, 1.7)
+    if variant == "mat":  # bath mat
+        w, d = _u(rng, 0.5, 0.8), _u(rng, 0.4, 0.55)
+    else:
+        w, d = _u(rng, 1.4, 2.4), _u(rng, 1.0, 1.7)
     col = _c(rng, RUGS)
     parts = [box("base", -w / 2, -d / 2, 0.0, w / 2, d / 2, 0.004, col)]
-    if rng.random() < 0.6:
+    if variant != "mat" and rng.random() < 0.6:
         parts.append(box("pattern", -w / 2 + 0.15, -d / 2 + 0.15, 0.004, w / 2 - 0.15,
                          d / 2 - 0.15, 0.006, _shade(col, 1.3)))
     return FurnitureModel("rug", variant, parts, collide=False)

@@ -115,6 +115,7 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
     spec.stat.extent = 10.0
 
     spec.add_material(name=FURNITURE_MATERIAL, rgba=[1, 1, 1, 1], specular=0.15, shininess=0.25)
+    spec.add_material(name="mat_ceiling_lamp", rgba=[1.0, 0.98, 0.9, 1.0], emission=0.9)
     spec.add_material(name="mat_ceiling", rgba=[0.96, 0.96, 0.95, 1.0], specular=0.0,
                       emission=0.35)
     spec.add_material(name=SCREEN_MATERIAL, rgba=[1, 1, 1, 1], emission=0.55, specular=0.6,
@@ -131,6 +132,11 @@ def build_spec(plan: FloorPlan, objects: list[ObjectInstance], rng: np.random.Ge
         _box_geom(world, f"floor_r{room.id}", r, -FLOOR_THICKNESS, 0.0, f"mat_floor_r{room.id}")
         _box_geom(world, f"ceiling_r{room.id}", r, CEILING_HEIGHT, CEILING_HEIGHT + 0.05,
                   "mat_ceiling")
+        cx, cy = r.center
+        radius = round(float(rng.uniform(0.14, 0.24)), 3)
+        world.add_geom(name=f"ceiling_r{room.id}_lamp", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                       pos=_r([cx, cy, CEILING_HEIGHT - 0.02]), size=[radius, 0.02, 0.0],
+                       material="mat_ceiling_lamp", contype=1, conaffinity=1, group=0)
     for wb in wall_boxes(plan, CEILING_HEIGHT):
         _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, f"mat_wall_r{wb.room_id}")
     spec.add_material(name="mat_window", rgba=[0.62, 0.8, 0.95, 1.0], emission=0.75,

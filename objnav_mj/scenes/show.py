@@ -111,6 +111,8 @@ def room_views(model: object, meta: SceneMetadata, per_room: int = 2,
         objs = [o for o in meta.objects if o.room_id == room.id and o.category != "rug"]
         centres = np.array([[(o.aabb_min[0] + o.aabb_max[0]) / 2,
                              (o.aabb_min[1] + o.aabb_max[1]) / 2] for o in objs]).reshape(-1, 2)
+        lo = np.array([o.aabb_min[:2] for o in objs]).reshape(-1, 2)
+        hi = np.array([o.aabb_max[:2] for o in objs]).reshape(-1, 2)
         weights = np.array([3.0 if o.category in TARGETS else 1.0 for o in objs])
         scored: list[tuple[float, View]] = []
         for idx in rng.choice(len(cand), size=min(40, len(cand)), replace=False):
@@ -126,6 +128,11 @@ def room_views(model: object, meta: SceneMetadata, per_room: int = 2,
                                  - np.pi)
                     seen = (ang < half_fov * 0.85) & (dist > 0.8) & (dist < 5.0)
                     score = float((weights * seen).sum() + 0.05 * dist[seen].sum())
+                    # something filling the frame right in front of the camera spoils the view
+                    gap = np.hypot(np.maximum(0, np.maximum(lo[:, 0] - x, x - hi[:, 0])),
+                                   np.maximum(0, np.maximum(lo[:, 1] - y, y - hi[:, 1])))
+                    if ((ang < half_fov) & (gap < 0.7)).any():
+                        score -= 5.0
                 else:
                     score = 0.0
                 scored.append((score, View(room.id, room.type, float(x), float(y), heading)))

@@ -70,6 +70,7 @@ bathroom:
     - {category: shower, prob: 0.6, count: [1, 1], place: corner}
     - {category: cabinet, variant: bathroom, prob: 0.4, count: [1, 1], place: wall}
     - {category: plant, prob: 0.25, count: [1, 1], place: corner}
+    - {category: rug, variant: mat, prob: 0.4, count: [1, 1], place: middle}
 office:
   objects:
     - {category: desk, name: desk, prob: 1.0, count: [1, 1], place: wall}
