@@ -118,6 +118,11 @@ def test_hf_backend_generates_through_processor_and_parser(tiny_model):
     answer = parse_response(reply.text)  # random weights: text is noise, parser must cope
     assert set(answer.scores) == {"forward", "backward", "turn_left", "turn_right"}
 
+    half = make_backend(VLMConfig(backend="hf", hf_model_path=tiny_model, max_tokens=2,
+                                  dtype="bfloat16"))
+    assert half.net.dtype == torch.bfloat16
+    assert 1 <= half.complete(VLMRequest(prompt=prompt, images=images)).completion_tokens <= 2
+
     client = VLMClient(backend)
     answer, record = client.ask(make_rgb(1), make_context(1))
     assert record["backend"] == "hf" and record["completion_tokens"] >= 1
