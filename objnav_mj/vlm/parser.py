@@ -62,11 +62,11 @@ _LABELS: dict[str, str] = {
     r"straight(?:\s+ahead)?|ahead|\bf\b",
     "backward": rf"(?:go(?:ing)?|move|moving){_W}backwards?|go{_W}back|backwards?|"
     rf"turn{_W}around|\bback\b|\bb\b",
-    "turn_left": rf"(?:turn(?:ing)?|rotate|go){_W}left|\bleft\b|\bl\b",
-    "turn_right": rf"(?:turn(?:ing)?|rotate|go){_W}right|\bright\b|\br\b",
+    "turn_left": rf"(?:turn(?:ing)?|rotate|go){_W}left|\bleft(?:{_W}turn)?\b|\bl\b",
+    "turn_right": rf"(?:turn(?:ing)?|rotate|go){_W}right|\bright(?:{_W}turn)?\b|\br\b",
 }
 _SEP = (
-    r"(?P<sep>[\s\"'`*_]*(?:[:=|(\[]|->|=>|[-\u2013\u2014\u2192]|\bis\b|\bat\b)[\s\"'`*_:=(\[]*"
+    r"(?P<sep>[\s\"'`*_)]*(?:[:=|(\[]|->|=>|[-\u2013\u2014\u2192]|\bis\b|\bat\b)[\s\"'`*_:=(\[]*"
     r"|[ \t]+)"
 )
 _SCORE_WORD = r"(?:(?:probability|prob\.?|score|confidence|likelihood)(?:\s+of)?[\s:=]*)?"

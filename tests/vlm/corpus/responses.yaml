@@ -578,3 +578,25 @@
     scores: {forward: 0.25, backward: 0.25, turn_left: 0.25, turn_right: 0.25}
     ok: false
     fallback_used: true
+
+- id: label_with_letter_in_parentheses
+  style: long label with its short form in parentheses, then the value
+  text: |
+    Probability Scores for Each Action:
+    Go forward (F): 0.6
+    Turn left (L): 0.2
+    Turn right (R): 0.1
+    Go backward (B): 0.1
+  expected:
+    scores: {forward: 0.6, backward: 0.1, turn_left: 0.2, turn_right: 0.1}
+    ok: true
+    fallback_used: false
+
+- id: left_turn_wording
+  style: left turn / right turn wording, semicolons
+  text: |
+    Forward: 0.5; Backward: 0.1; Left turn: 0.3; Right turn: 0.1
+  expected:
+    scores: {forward: 0.5, backward: 0.1, turn_left: 0.3, turn_right: 0.1}
+    ok: true
+    fallback_used: false
