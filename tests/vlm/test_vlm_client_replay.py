@@ -114,3 +114,16 @@ def test_config_rejects_unknown_keys_and_values():
         VLMConfig(tempreature=0.1)
     with pytest.raises(ValueError, match="prompt_level"):
         VLMClient(PriorBackend(), prompt_level="deep")
+
+
+def test_replay_tolerates_changed_pixels_when_the_step_is_unambiguous():
+    original = VLMClient(PriorBackend(seed=2))
+    _run(original, 3)
+    replay = VLMClient(ReplayBackend(original.exchanges))
+    shifted = make_rgb(1).copy()
+    shifted[0, 0, 0] ^= 1  # one bit off, as another GL driver might render
+    answer, record = replay.ask(shifted, make_context(1))
+    assert record["response_text"] == original.exchanges[1]["response_text"]
+    doubled = VLMClient(ReplayBackend(original.exchanges + original.exchanges))
+    with pytest.raises(VLMError, match="no exchange"):
+        doubled.ask(shifted, make_context(1))  # two candidates: refuse to guess

@@ -2,10 +2,13 @@
 
 Lookup key: (prompt hash, image hashes). When a key was recorded several times (same view and
 prompt at different steps) its answers are returned in recorded order, the last one repeating.
+When the pixels differ (another GL driver renders slightly differently) the record with the same
+prompt hash, step and target is used, but only if exactly one such record exists.
 """
 
 from __future__ import annotations
 
+import logging
 import time
 from collections import defaultdict
 from pathlib import Path
@@ -15,6 +18,8 @@ from objnav_mj.vlm.base import VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.exchange import load_exchanges
 from objnav_mj.vlm.images import image_sha256
 from objnav_mj.vlm.prompts import prompt_sha256
+
+logger = logging.getLogger(__name__)
 
 
 def _key(prompt_hash: str, image_hashes: list[str]) -> tuple[str, tuple[str, ...]]:
@@ -35,6 +40,12 @@ class ReplayBackend:
                 continue
             key = _key(rec["prompt_sha256"], list(rec.get("image_sha256", [])))
             self._answers[key].append(rec)
+        self._by_step: dict[tuple[str, int, str], list[dict[str, Any]]] = defaultdict(list)
+        for rec in records:
+            if not rec.get("error") and "step" in rec:
+                self._by_step[
+                    (rec["prompt_sha256"], int(rec["step"]), str(rec.get("target")))
+                ].append(rec)
         self._used: dict[tuple[str, tuple[str, ...]], int] = defaultdict(int)
         models = {str(r.get("model", "")) for r in records}
         self.model = "replay:" + ",".join(sorted(m for m in models if m))
@@ -47,6 +58,11 @@ class ReplayBackend:
         t0 = time.perf_counter()
         key = _key(prompt_sha256(request.prompt), [image_sha256(im) for im in request.images])
         answers = self._answers.get(key)
+        if not answers and request.context is not None:
+            near = self._by_step.get((key[0], int(request.context.step), request.context.target))
+            if near is not None and len(near) == 1:
+                logger.debug("replay: images differ, using the record of step %d", near[0]["step"])
+                answers = near
         if not answers:
             raise VLMError(
                 f"replay log {self.source} has no exchange for prompt {key[0][:12]} with "
