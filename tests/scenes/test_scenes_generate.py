@@ -150,3 +150,23 @@ def test_acceptance_target_presence_over_seeds() -> None:
 def test_metadata_json_is_sorted_and_stable(house_dir: Path) -> None:
     raw = json.loads((house_dir / f"house_{SEEDS[0]}.json").read_text())
     assert list(raw) == sorted(raw)
+
+
+def test_metadata_aabb_matches_geoms(house_dir: Path) -> None:
+    from objnav_mj.scenes.validate import geom_names, geom_world_aabbs
+
+    for seed in SEEDS:
+        xml = house_dir / f"house_{seed}.xml"
+        model = mujoco.MjModel.from_xml_path(str(xml))
+        meta = load_metadata(xml.with_suffix(".json"))
+        boxes = geom_world_aabbs(model)
+        per: dict[int, list[int]] = {}
+        for g, name in enumerate(geom_names(model)):
+            parsed = parse_object_geom_name(name, set(BUILDERS))
+            if parsed is not None:
+                per.setdefault(parsed[0], []).append(g)
+        for obj in meta.objects:
+            lo = boxes[per[obj.instance_id], 0].min(axis=0)
+            hi = boxes[per[obj.instance_id], 1].max(axis=0)
+            assert np.allclose(lo, obj.aabb_min, atol=1e-3), obj
+            assert np.allclose(hi, obj.aabb_max, atol=1e-3), obj
