@@ -218,19 +218,28 @@ def _action_in(phrase: str) -> str | None:
 
 
 def _field_value(text: str, label: str) -> str | None:
-    """The text after `label ... :` up to the end of the line (or the next line if empty)."""
+    """The text after `label ... :` up to the end of the line (or the next line if empty);
+    else, for a heading-style label alone on its line, the next line."""
     m = re.search(
-        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s|[ \t]*(?=\n))[ \t]*([^\n]*)"
+        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s)[ \t]*([^\n]*)"
         r"(?:\n[ \t]*-?[ \t]*([^\n]*))?",
         text,
         re.IGNORECASE,
     )
-    if not m:
-        return None
-    value = m.group(1).strip(" \t*_\"'[]")
-    if not value and m.group(2):
-        value = m.group(2).strip(" \t*_\"'[]")
-    return value or None
+    if m:
+        value = m.group(1).strip(" \t*_\"'[]")
+        if not value and m.group(2):
+            value = m.group(2).strip(" \t*_\"'[]")
+        if value:
+            return value
+    m = re.search(
+        rf"(?m:^[ \t\d.)\-]*(?:{label})[^\n:?]{{0,60}}\??[ \t]*\n[ \t]*-?[ \t]*([^\n]+))",
+        text,
+        re.IGNORECASE,
+    )
+    if m:
+        return m.group(1).strip(" \t*_\"'[]") or None
+    return None
 
 
 def _yes_no(value: str | None) -> bool | None:

@@ -147,3 +147,10 @@ def test_generated_score_blocks_are_read_exactly(values, order, scale, sep, bold
 
 def test_uniform_fallback_value_is_documented():
     assert parse_response("nothing here").scores == {a: FALLBACK_UNIFORM for a in ACTIONS}
+
+
+def test_prose_words_are_not_taken_for_field_labels():
+    answer = parse_response("It is likely that the bed is elsewhere\nNo more info\nGo forward: 0.5")
+    assert answer.can_be_found is None and answer.room_type is None
+    heading = parse_response("## Can a bed be found here?\nNo\n## Room\nKitchen")
+    assert heading.can_be_found is False and heading.room_type == "kitchen"
