@@ -97,7 +97,7 @@ class AgentConfig(BaseModel):
     stop_radius_m: float = Field(0.75, gt=0)
     goal_confirm_frames: int = Field(2, ge=1)
     goal_require_vlm: bool = True
-    goal_give_up_steps: int = Field(60, ge=1)
+    goal_give_up_steps: int = Field(80, ge=1)
     # stuck detection and backup plan (paper Section 4)
     blocked_move_m: float = Field(0.05, ge=0)
     no_progress_steps: int = Field(20, ge=2)

@@ -44,6 +44,13 @@ class PlanGrid:
             int(math.floor((x - self.origin_xy[0]) / self.cell_m)),
         )
 
+    def to_cells(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Vectorised to_cell (not clipped)."""
+        return (
+            np.floor((np.asarray(y) - self.origin_xy[1]) / self.cell_m).astype(np.int64),
+            np.floor((np.asarray(x) - self.origin_xy[0]) / self.cell_m).astype(np.int64),
+        )
+
     def to_xy(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Planning cells -> agent-frame metres of their centres."""
         x = self.origin_xy[0] + (np.asarray(cols, dtype=np.float64) + 0.5) * self.cell_m

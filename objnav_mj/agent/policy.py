@@ -14,7 +14,9 @@ import time
 from collections import deque
 from typing import Any
 
+import cv2
 import numpy as np
+from scipy.spatial import cKDTree
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.detector import DetectionInfo, Detector, describe
@@ -89,6 +91,10 @@ class Agent:
         self.patrol_xy: tuple[float, float] | None = None
         # goal memory
         self.goal_xy: tuple[float, float] | None = None
+        self.goal_pts: np.ndarray | None = None
+        self.goal_near = False
+        self.goal_votes_for = 0
+        self.goal_votes_against = 0
         self.goal_confirm = 0
         self.goal_vlm_agree = False
         self.goal_missing = 0
@@ -223,21 +229,35 @@ class Agent:
         )
 
     # ------------------------------------------------------------------ goal memory
-    def _object_point(self, det: DetectionInfo, obs: Observation, gps: np.ndarray, heading: float):
-        """Agent-frame (surface point, centre) of a detection from its mask and depth."""
+    def _object_points(
+        self, det: DetectionInfo, obs: Observation, gps: np.ndarray, heading: float
+    ) -> tuple[np.ndarray, bool]:
+        """Agent-frame xy (N, 2) of a detection's mask pixels with depth, and whether the
+        object is closer than min_depth (no valid depth but covering 15% of the image or more:
+        one point at 0.45 m along the mask's central ray)."""
         s = self.config.depth_stride
         fwd, left, _, valid = camera_points(obs.depth, self.intrinsics, s)
-        m = det.detection.mask[s // 2 :: s, s // 2 :: s] & valid
+        mask = det.detection.mask[s // 2 :: s, s // 2 :: s]
+        m = mask & valid
         if m.sum() < 2:
-            s = 1
             fwd, left, _, valid = camera_points(obs.depth, self.intrinsics, 1)
-            m = det.detection.mask & valid
-            if not m.any():
-                return None
+            mask = det.detection.mask
+            m = mask & valid
+        if not m.any():
+            # no valid depth: beyond max_depth (small in the image) or nearer than min_depth
+            # (then it fills a good part of the view)
+            if mask.mean() < 0.15:
+                return np.zeros((0, 2)), False
+            cols = np.flatnonzero(mask.any(axis=0))
+            u = float(cols.mean()) * (obs.depth.shape[1] / mask.shape[1])
+            lat = -(u - self.intrinsics.cx) / self.intrinsics.fx
+            x, y = to_agent_frame(np.array([0.45]), np.array([0.45 * lat]), gps, heading)
+            return np.stack([x, y], axis=1), True
         x, y = to_agent_frame(fwd[m], left[m], gps, heading)
-        d = np.hypot(x - gps[0], y - gps[1])
-        k = int(np.argsort(d)[max(int(0.1 * d.size) - 1, 0)])
-        return (float(x[k]), float(y[k])), (float(np.median(x)), float(np.median(y)))
+        pts = np.stack([x, y], axis=1)
+        if len(pts) > 400:
+            pts = pts[:: int(math.ceil(len(pts) / 400))]
+        return pts, False
 
     def _update_goal_memory(
         self,
@@ -247,40 +267,82 @@ class Agent:
         heading: float,
         vlm_found: bool | None,
     ) -> None:
+        """Track one candidate target object: its points, confirmations and contradictions."""
         cfg = self.config
         thr = cfg.detector.confidence_threshold
         best = None
+        self.goal_near = False
         for d in sorted(
             (d for d in dets if d.category == self.goal and d.confidence >= thr),
             key=lambda d: -d.pixel_area,
         ):
-            pts = self._object_point(d, obs, gps, heading)
-            if pts is None or is_blacklisted(pts[0], self.goal_blacklist, 1.0):
+            pts, near = self._object_points(d, obs, gps, heading)
+            if len(pts) == 0:
                 continue
-            if self.mode == "goal" and self.goal_xy is not None:
-                if math.dist(pts[0], self.goal_xy) > 1.5:
-                    continue
-            best = pts
+            anchor = pts[np.argmin(np.hypot(pts[:, 0] - gps[0], pts[:, 1] - gps[1]))]
+            if is_blacklisted(tuple(anchor), self.goal_blacklist, 1.0):
+                continue
+            same = self.goal_pts is not None and _min_dist(pts, self.goal_pts) < 0.75
+            if self.mode == "goal" and not same:
+                continue  # another instance while approaching this one
+            best = (pts, same, near)
             break
         self.goal_in_view = best is not None
+        if self.mode == "goal" and self.goal_pts is not None:
+            self._count_contradictions(dets, obs, gps, heading, thr)
         if best is None:
             self.goal_missing += 1
             if self.mode != "goal" and self.goal_missing >= 3:
                 self.goal_confirm = 0
                 self.goal_vlm_agree = False
             return
+        pts, same, near = best
         self.goal_missing = 0
-        if self.goal_xy is not None and math.dist(best[0], self.goal_xy) < 1.0:
+        self.goal_near = near
+        if same:
             self.goal_confirm += 1
-        elif self.mode != "goal":
+            self.goal_votes_for += 1
+            self.goal_pts = np.concatenate([self.goal_pts, pts])[-3000:]
+        else:
+            self.goal_pts = pts
             self.goal_confirm = 1
             self.goal_vlm_agree = False
+            self.goal_votes_for, self.goal_votes_against = 1, 0
         if vlm_found:
             self.goal_vlm_agree = True
-        moved = self.goal_xy is None or math.dist(best[0], self.goal_xy) > 0.3
-        self.goal_xy = best[0]
-        if moved and self.mode == "goal":
+        if self.mode == "goal" and not same:
             self.force_replan = True
+        self._refresh_goal_xy(gps)
+
+    def _count_contradictions(
+        self,
+        dets: list[DetectionInfo],
+        obs: Observation,
+        gps: np.ndarray,
+        heading: float,
+        thr: float,
+    ) -> None:
+        """A detection of another category on the same points says 'this is not the target'."""
+        tree = cKDTree(self.goal_pts)
+        for d in dets:
+            if d.category == self.goal or d.confidence < thr:
+                continue
+            pts, _ = self._object_points(d, obs, gps, heading)
+            if len(pts) == 0:
+                continue
+            dist, _ = tree.query(pts, distance_upper_bound=0.12)
+            if np.mean(np.isfinite(dist)) > 0.5:
+                self.goal_votes_against += 1
+
+    def _refresh_goal_xy(self, gps: np.ndarray) -> None:
+        if self.goal_pts is None or len(self.goal_pts) == 0:
+            self.goal_xy = None
+            return
+        d = np.hypot(self.goal_pts[:, 0] - gps[0], self.goal_pts[:, 1] - gps[1])
+        self.goal_xy = (
+            float(self.goal_pts[int(np.argmin(d)), 0]),
+            float(self.goal_pts[int(np.argmin(d)), 1]),
+        )
 
     def _goal_triggered(self) -> bool:
         cfg = self.config
@@ -291,9 +353,10 @@ class Agent:
         return True
 
     def _give_up_goal(self) -> None:
-        if self.goal_xy is not None:
-            self.goal_blacklist.append(self.goal_xy)
+        if self.goal_pts is not None and len(self.goal_pts):
+            self.goal_blacklist.append(tuple(np.median(self.goal_pts, axis=0)))
         self.goal_xy = None
+        self.goal_pts = None
         self.goal_confirm = 0
         self.goal_vlm_agree = False
         self.mode = "explore"
@@ -461,17 +524,26 @@ class Agent:
         return action
 
     def _goal_action(self, gps: np.ndarray, heading: float) -> Action | None:
-        """Approach the remembered object point; None hands control back to exploration."""
+        """Approach the candidate object; None hands control back to exploration.
+
+        STOP when the target is in view and its nearest seen point is within stop_radius_m
+        (or the mask has no valid depth: closer than min_depth).
+        """
         cfg = self.config
         self.goal_steps += 1
-        if self.goal_xy is None or self.goal_steps > cfg.goal_give_up_steps:
+        self._refresh_goal_xy(gps)
+        if (
+            self.goal_xy is None
+            or self.goal_steps > cfg.goal_give_up_steps
+            or (self.goal_votes_against >= 2 and self.goal_votes_against > self.goal_votes_for)
+        ):
             self._give_up_goal()
             return None
         d = math.dist(gps, self.goal_xy)
+        if self.goal_in_view and (self.goal_near or d <= cfg.stop_radius_m):
+            return Action.STOP
+        err = bearing_error(self.goal_xy, gps, heading)
         if d <= cfg.stop_radius_m:
-            err = bearing_error(self.goal_xy, gps, heading)
-            if self.goal_in_view:
-                return Action.STOP
             if abs(err) > math.radians(25.0):
                 return turn_towards(self.goal_xy, gps, heading)
             self.goal_near_miss += 1
@@ -492,42 +564,36 @@ class Agent:
                 return None
             self.path = grid.path_to(cell)
         if len(self.path) <= 2 or math.dist(self.path[-1], gps) < 0.15:
-            if abs(bearing_error(self.goal_xy, gps, heading)) > math.radians(
-                cfg.turn_threshold_deg
-            ):
+            if abs(err) > math.radians(cfg.turn_threshold_deg):
                 return turn_towards(self.goal_xy, gps, heading)
             if self.map.is_free_ahead(gps, heading, cfg.forward_step):
                 return Action.MOVE_FORWARD
-            self._give_up_goal()
-            return None
+            self.force_replan = True
+            return turn_towards(self.goal_xy, gps, heading)
         action, _ = next_action(self.path, gps, heading, cfg)
         return action
 
     def _approach_cell(self, grid: PlanGrid) -> tuple[int, int] | None:
-        """Nearest (geodesic) reachable cell within the stop radius of the object point,
-        else the reachable cell closest to it."""
+        """Nearest (geodesic) reachable cell within the stop radius of any seen point of the
+        object, else the reachable cell closest to the object."""
         cfg = self.config
         reach = np.isfinite(grid.dist)
-        if not reach.any():
+        if not reach.any() or self.goal_pts is None:
             return None
-        gr, gc = grid.to_cell(*self.goal_xy)
-        rad = int(math.ceil((cfg.stop_radius_m + 1.0) / grid.cell_m))
+        rows, cols = grid.to_cells(self.goal_pts[:, 0], self.goal_pts[:, 1])
         h, w = grid.dist.shape
-        r0, r1 = max(gr - rad, 0), min(gr + rad + 1, h)
-        c0, c1 = max(gc - rad, 0), min(gc + rad + 1, w)
-        if r0 < r1 and c0 < c1:
-            rr, cc = np.mgrid[r0:r1, c0:c1]
-            x, y = grid.to_xy(rr, cc)
-            e = np.hypot(x - self.goal_xy[0], y - self.goal_xy[1])
-            sub = grid.dist[r0:r1, c0:c1]
-            ok = np.isfinite(sub) & (e <= cfg.stop_radius_m - 0.15)
-            if ok.any():
-                i = np.argmin(np.where(ok, sub, np.inf))
-                return int(rr.ravel()[i]), int(cc.ravel()[i])
-        rr, cc = np.nonzero(reach)
-        x, y = grid.to_xy(rr, cc)
-        i = int(np.argmin(np.hypot(x - self.goal_xy[0], y - self.goal_xy[1])))
-        return int(rr[i]), int(cc[i])
+        ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        if not ok.any():
+            return None
+        free = np.ones((h, w), np.uint8)
+        free[rows[ok], cols[ok]] = 0
+        e = cv2.distanceTransform(free, cv2.DIST_L2, 5) * grid.cell_m
+        near = reach & (e <= cfg.stop_radius_m - 0.15)
+        if near.any():
+            i = int(np.argmin(np.where(near, grid.dist, np.inf)))
+        else:
+            i = int(np.argmin(np.where(reach, e, np.inf)))
+        return i // w, i % w
 
     # ------------------------------------------------------------------ outputs
     @property
@@ -561,3 +627,8 @@ class Agent:
             ),
             "cells_per_metre": float(f.cells_per_metre),
         }
+
+
+def _min_dist(a: np.ndarray, b: np.ndarray) -> float:
+    """Smallest distance between two point sets (N, 2) and (M, 2)."""
+    return float(cKDTree(b).query(a, k=1)[0].min())
