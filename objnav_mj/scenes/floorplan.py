@@ -249,8 +249,15 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
         x = round(x + w, 2)
     plan = FloorPlan(rooms)
     by_type = {r.id: r.type for r in rooms}
+    # en-suite bathrooms: a door to the neighbouring bedroom, and half of them no corridor door
+    ensuite_only: set[int] = set()
+    priv_ids = [r.id for r in rooms if r.rect.y1 <= d_priv + 1e-9]
+    for a, b in zip(priv_ids, priv_ids[1:], strict=False):
+        if {by_type[a], by_type[b]} == {"bedroom", "bathroom"} and rng.random() < 0.35:
+            if _add_door(plan, a, b, rng, required=False) and rng.random() < 0.5:
+                ensuite_only.add(a if by_type[a] == "bathroom" else b)
     for r in rooms:
-        if r.type == "corridor":
+        if r.type == "corridor" or r.id in ensuite_only:
             continue
         if r.type in ("bedroom", "bathroom", "office", "living_room"):
             _add_door(plan, r.id, corridor.id, rng)
@@ -266,11 +273,6 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
             # open-plan living areas: a wide opening rather than a door now and then
             wide = OPEN_PLAN_WIDTH if rng.random() < 0.45 else DOOR_MAX_WIDTH
             _add_door(plan, a, b, rng, max_width=wide)
-    # an en-suite door now and then
-    priv_ids = [r.id for r in rooms if r.rect.y1 <= d_priv + 1e-9]
-    for a, b in zip(priv_ids, priv_ids[1:], strict=False):
-        if {by_type[a], by_type[b]} == {"bedroom", "bathroom"} and rng.random() < 0.3:
-            _add_door(plan, a, b, rng, required=False)
     return plan
 
 

@@ -84,7 +84,8 @@ def test_door_is_a_gap_with_lintel_in_both_skins() -> None:
 
 def test_missing_door_breaks_connectivity() -> None:
     plan = _plan(5)
-    plan.doors = plan.doors[1:]
+    leaf = next(r for r in plan.rooms if len(plan.doors_of(r.id)) == 1)
+    plan.doors = [d for d in plan.doors if leaf.id not in (d.room_a, d.room_b)]
     with pytest.raises(FloorPlanError, match="reachable"):
         check_floor_plan(plan)
 
