@@ -13,7 +13,7 @@ from objnav_mj.vlm.base import PerceptionContext, VLMBackend, VLMError, VLMReque
 from objnav_mj.vlm.exchange import ExchangeLog
 from objnav_mj.vlm.images import image_sha256
 from objnav_mj.vlm.map_image import render_map_image
-from objnav_mj.vlm.parser import ACTIONS, ParsedAnswer, parse_response
+from objnav_mj.vlm.parser import ParsedAnswer, parse_response
 from objnav_mj.vlm.prompts import PROMPT_LEVELS, build_prompt, prompt_sha256
 
 logger = logging.getLogger(__name__)
@@ -127,5 +127,3 @@ class VLMClient:
             "contradictions": int(sum(1 for r in ex if r["parsed"]["contradiction"])),
         }
 
-
-__all__ = ["VLMClient", "ACTIONS"]
