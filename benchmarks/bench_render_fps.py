@@ -57,34 +57,29 @@ def main() -> None:
         for a in actions[:20]:  # warm-up
             _, _, term, trunc, _ = env.step(int(a))
         env.reset(options={"episode": episode})
-        t0 = time.perf_counter()
+        timings = {}
+        w0, c0 = time.perf_counter(), time.process_time()
         for a in actions:
             _, _, term, trunc, _ = env.step(int(a))
             if term or trunc:
                 env.reset(options={"episode": episode})
-        dt = time.perf_counter() - t0
-        # rendering alone: the same pose, RGB + depth + semantic
-        renderer = env._renderer
-        t1 = time.perf_counter()
-        for _ in range(args.frames):
-            renderer.render(True)
-        dr = time.perf_counter() - t1
-        t2 = time.perf_counter()
-        for _ in range(args.frames):
-            renderer.render(False)
-        dd = time.perf_counter() - t2
+        timings["env.step, full observation (RGB+depth+semantic)"] = (
+            time.perf_counter() - w0, time.process_time() - c0)
+        renderer = env._renderer  # rendering alone, at the final pose
+        for label, semantic in (("renderer only, RGB+depth+semantic", True),
+                                ("renderer only, RGB+depth", False)):
+            w0, c0 = time.perf_counter(), time.process_time()
+            for _ in range(args.frames):
+                renderer.render(semantic)
+            timings[label] = (time.perf_counter() - w0, time.process_time() - c0)
+        ngeom = env.world.scene.model.ngeom
         env.close()
-    print(f"scene: {scene.name} ({env_ngeom(scene)} geoms), {args.width}x{args.height}")
-    print(f"env.step full observations/s (RGB+depth+semantic): {args.frames / dt:.1f}")
-    print(f"renderer only, RGB+depth+semantic frames/s:        {args.frames / dr:.1f}")
-    print(f"renderer only, RGB+depth frames/s:                 {args.frames / dd:.1f}")
-
-
-def env_ngeom(scene: Path) -> int:
-    """Geom count of a scene, for the printout."""
-    import mujoco
-
-    return mujoco.MjModel.from_xml_path(str(scene)).ngeom
+    print(f"scene: {scene.name} ({ngeom} geoms), {args.width}x{args.height}, "
+          f"{args.frames} frames each")
+    print("per wall-clock second (includes waiting for a busy CPU) | per CPU second of this "
+          "process (llvmpipe threads included; the uncontended one-core figure)")
+    for label, (wall, cpu) in timings.items():
+        print(f"{label:52s} {args.frames / wall:7.1f}/s wall   {args.frames / cpu:7.1f}/s cpu")
 
 
 if __name__ == "__main__":
