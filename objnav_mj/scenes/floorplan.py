@@ -18,6 +18,7 @@ DOOR_MIN_WIDTH = 0.9
 DOOR_MAX_WIDTH = 1.1
 DOOR_END_MARGIN = 0.25  # doorway edge to the nearest room corner
 OPEN_PLAN_WIDTH = 2.6  # widest opening between living, dining room and kitchen
+DEEP_LIVING_P = 0.35  # share of corridor houses whose living room takes the corridor's end
 
 # nominal extent along the band (metres) per room type: (low, high)
 ROOM_WIDTH = {
@@ -222,6 +223,12 @@ def _room_types(n_rooms: int, rng: np.random.Generator) -> tuple[list[str], list
     return public, private
 
 
+def ensuite_ids(plan: FloorPlan, room_id: int) -> set[int]:
+    """`room_id` if it already has a door to a bedroom (an en-suite bathroom), else empty."""
+    types = {r.id: r.type for r in plan.rooms}
+    return {room_id} if any(types[n] == "bedroom" for n in plan.neighbours(room_id)) else set()
+
+
 def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
     public, private = _room_types(n_rooms, rng)
     w_pub = _band_widths(public, None, rng)
@@ -247,6 +254,18 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
     for t, w in zip(public, w_pub, strict=True):
         rooms.append(PlanRoom(len(rooms), t, Rect(x, y0, round(x + w, 2), y1)))
         x = round(x + w, 2)
+    living = next(r for r in rooms if r.type == "living_room")
+    at_end = living.rect.x0 < 1e-9 or abs(living.rect.x1 - total) < 1e-9
+    deep = (at_end and d_cor >= 1.45 and living.rect.width <= 6.2
+            and living.rect.width < total - 2.0 and rng.random() < DEEP_LIVING_P)
+    if deep:
+        # the living room also takes the corridor band at its end of the house: the corridor
+        # stops at the living room, private rooms below it open onto the living room
+        living.rect = Rect(living.rect.x0, d_priv, living.rect.x1, living.rect.y1)
+        if living.rect.x0 < 1e-9:
+            corridor.rect = Rect(living.rect.x1, d_priv, total, corridor.rect.y1)
+        else:
+            corridor.rect = Rect(0.0, d_priv, living.rect.x0, corridor.rect.y1)
     plan = FloorPlan(rooms)
     by_type = {r.id: r.type for r in rooms}
     # en-suite bathrooms: a door to the neighbouring bedroom, and half of them no corridor door
@@ -259,14 +278,20 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
     for r in rooms:
         if r.type == "corridor" or r.id in ensuite_only:
             continue
-        if r.type in ("bedroom", "bathroom", "office", "living_room"):
+        if r.rect.y1 <= d_priv + 1e-9:  # private band: corridor, else the deep living room
+            if not _add_door(plan, r.id, corridor.id, rng, required=False):
+                if r.type == "bathroom" and r.id not in ensuite_ids(plan, r.id):
+                    raise FloorPlanError(f"bathroom {r.id} would open onto the living room")
+                if r.type != "bathroom":
+                    _add_door(plan, r.id, living.id, rng)
+        elif r.type in ("bedroom", "office", "living_room"):
             _add_door(plan, r.id, corridor.id, rng)
         elif r.type == "dining_room" and rng.random() < 0.6:
             _add_door(plan, r.id, corridor.id, rng)
         elif r.type == "kitchen" and rng.random() < 0.35:
             _add_door(plan, r.id, corridor.id, rng)
     # public band: living/dining/kitchen neighbours open onto each other
-    pub_ids = [r.id for r in rooms if r.rect.y0 >= y0 - 1e-9]
+    pub_ids = [r.id for r in rooms if abs(r.rect.y1 - y1) < 1e-9]  # in x order
     for a, b in zip(pub_ids, pub_ids[1:], strict=False):
         ta, tb = by_type[a], by_type[b]
         if {ta, tb} <= set(PUBLIC_TYPES):
@@ -320,11 +345,17 @@ def generate_floor_plan(rng: np.random.Generator, n_rooms: int | None = None) ->
         n_rooms = int(rng.integers(4, 11))
     if not 4 <= n_rooms <= 10:
         raise FloorPlanError(f"n_rooms must be 4..10, got {n_rooms}")
-    plan = _plan_grid4(rng) if n_rooms == 4 else _plan_with_corridor(n_rooms, rng)
-    if rng.random() < 0.5:
-        plan = _transpose(plan)
-    check_floor_plan(plan)
-    return plan
+    problem: FloorPlanError | None = None
+    for _ in range(20):  # a sample that breaks a rule is redrawn from the same stream
+        try:
+            plan = _plan_grid4(rng) if n_rooms == 4 else _plan_with_corridor(n_rooms, rng)
+            if rng.random() < 0.5:
+                plan = _transpose(plan)
+            check_floor_plan(plan)
+            return plan
+        except FloorPlanError as exc:
+            problem = exc
+    raise FloorPlanError(f"no valid {n_rooms}-room plan in 20 draws: {problem}")
 
 
 def check_floor_plan(plan: FloorPlan) -> None:

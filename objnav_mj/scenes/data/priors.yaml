@@ -29,9 +29,12 @@ living_room:
     - {category: tv_monitor, variant: tv, prob: 1.0, count: [1, 1], place: ontop, anchor: tv_stand}
     - {category: table, variant: coffee, prob: 0.75, count: [1, 1], place: front, anchor: sofa, gap: [0.35, 0.5]}
     - {category: chair, variant: arm, prob: 0.6, count: [1, 2], place: wall}
-    - {category: plant, prob: 0.85, count: [1, 2], place: corner}
+    - {category: sofa, prob: 0.3, count: [1, 1], place: wall}
+    - {category: table, variant: small, name: side_table, prob: 0.35, count: [1, 1], place: middle}
+    - {category: chair, prob: 1.0, count: [2, 4], place: around, anchor: side_table, gap: [0.05, 0.12]}
+    - {category: plant, prob: 0.85, count: [1, 3], place: corner}
     - {category: lamp, prob: 0.6, count: [1, 1], place: corner}
-    - {category: shelf, prob: 0.5, count: [1, 1], place: wall}
+    - {category: shelf, prob: 0.5, count: [1, 2], place: wall}
 kitchen:
   objects:
     - {category: refrigerator, prob: 0.97, count: [1, 1], place: corner}
