@@ -69,7 +69,31 @@ def goal_room_type(episode: Any, meta: Any) -> str:  # noqa: ANN401 - Episode, S
     return best[1] if best else "unknown"
 
 
-def ground_truth(env: Any, episode: Any, final_position: Any) -> GroundTruth:  # noqa: ANN401
+def nearest_standing_object(
+    meta: Any,  # noqa: ANN401 - SceneMetadata
+    xy: tuple[float, float],
+    min_height: float,
+) -> tuple[str, float] | None:
+    """(category, footprint distance) of the nearest object that rises above the floor band.
+
+    Flat floor objects (rugs, lower than the sim's obstacle band) are left out: an agent
+    standing on a rug has not "stopped next to a rug".
+    """
+    best: tuple[str, float] | None = None
+    for o in meta.objects:
+        if o.aabb_max[2] - meta.floor_z < min_height:
+            continue
+        d = _footprint_distance(xy, o.aabb_min, o.aabb_max)
+        if best is None or d < best[1]:
+            best = (o.category, d)
+    return best
+
+
+def ground_truth(
+    env: Any,  # noqa: ANN401 - ObjectNavEnv
+    episode: Any,  # noqa: ANN401 - Episode
+    final_position: Any,  # noqa: ANN401 - (x, y, z)
+) -> GroundTruth:
     """The privileged facts the failure classifier needs, looked up at the episode's end."""
     meta = env.scene_metadata
     goal_ids = {g.instance_id for g in episode.goals}
@@ -79,7 +103,7 @@ def ground_truth(env: Any, episode: Any, final_position: Any) -> GroundTruth:  #
         for o in meta.objects
         if o.category == episode.object_category and o.instance_id not in goal_ids
     ]
-    nearest = env.nearest_object(final_position)
+    nearest = nearest_standing_object(meta, xy, env.config.obstacle_min_height)
     goal_zs = [
         float(min(p[2] for p in g.view_points)) if g.view_points else float(meta.floor_z)
         for g in episode.goals
@@ -88,7 +112,7 @@ def ground_truth(env: Any, episode: Any, final_position: Any) -> GroundTruth:  #
         goal_category=episode.object_category,
         start_z=float(episode.start_position[2]),
         goal_floor_zs=goal_zs,
-        stop_nearest_object=None if nearest is None else (str(nearest[1]), float(nearest[2])),
+        stop_nearest_object=nearest,
         unannotated_goal_distance=min(unlisted) if unlisted else None,
     )
 
