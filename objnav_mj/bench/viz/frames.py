@@ -83,10 +83,18 @@ def map_panel(frame: ReplayFrame) -> np.ndarray:
 def text_lines(frame: ReplayFrame, n_steps: int) -> list[tuple[str, tuple[int, int, int], bool]]:
     """(text, colour, bold) lines of the text panel above the score bars."""
     r, ex = frame.record, frame.exchange
+    mode = f"mode {r.get('mode')}"
+    if "num_frontiers" in r:
+        mode += f"   frontiers {r['num_frontiers']}"
     lines: list[tuple[str, tuple[int, int, int], bool]] = [
         (f"step {frame.step + 1}/{n_steps}   action {r.get('action')}", INK, True),
-        (f"mode {r.get('mode')}   frontiers {r.get('num_frontiers', 0)}", INK, False),
+        (mode, INK, False),
     ]
+    wp = r.get("waypoint")
+    if wp is not None:
+        value = r.get("waypoint_value")
+        text = f"waypoint ({float(wp[0]):.2f}, {float(wp[1]):.2f}) m, agent frame"
+        lines.append((text + ("" if value is None else f", value {float(value):.2f}"), INK, False))
     if r.get("stuck"):
         lines.append((f"stuck: {r.get('stuck_reason')}", BAD, False))
     if ex is None:

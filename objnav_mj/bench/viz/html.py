@@ -56,7 +56,7 @@ font-size:.85em;background:#fff}
 .ok{color:#1b7a35;font-weight:bold} .bad{color:#b3261e;font-weight:bold}
 .warn{background:#fff3cd;border:1px solid #e0c36a;padding:8px;display:none}
 img.broken{outline:3px solid red}
-td.ok,td.bad{text-align:center}
+td.ok,td.bad{text-align:center} td.ok a,td.bad a{color:inherit}
 """
 )
 
@@ -463,9 +463,9 @@ def write_compare_html(
 # --- the hooks bench/commands.py calls -------------------------------------------------------
 
 
-def report_html(run_dir: Path, out_dir: Path) -> Path:
+def report_html(run_dir: Path, out_dir: Path, videos: bool = False) -> Path:
     """`objnav-bench report DIR --html`: the run page as <out_dir>/index.html."""
-    return write_run_html(Path(run_dir), Path(out_dir) / PAGE_FILE)
+    return write_run_html(Path(run_dir), Path(out_dir) / PAGE_FILE, videos=videos)
 
 
 def compare_html(run_dirs: Sequence[Path], labels: Sequence[str], out_dir: Path) -> Path:

@@ -43,6 +43,18 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def infer_action(before: dict[str, Any], after: dict[str, Any], last_stop: bool) -> str:
+    """The discrete action between two recorded poses (for agents without step records)."""
+    if last_stop:
+        return "STOP"
+    turn = _wrap(float(after["heading"]) - float(before["heading"]))
+    if turn > 1e-6:
+        return "TURN_LEFT"
+    if turn < -1e-6:
+        return "TURN_RIGHT"
+    return "MOVE_FORWARD"  # moved, or a blocked forward step (collided)
+
+
 class EpisodeReplay:
     """Re-renders one episode's observations and rebuilds the agent's obstacle map."""
 
@@ -101,6 +113,21 @@ class EpisodeReplay:
             step=step,
         )
 
+    def records(self) -> list[dict[str, Any]]:
+        """The agent's step records, or (an agent that keeps none, e.g. the oracle) minimal
+        ones with the action read off the pose change."""
+        steps = self.view.agent_steps
+        if steps:
+            return steps
+        infos = self.view.infos
+        stop = bool(self.view.record.get("stop_called"))
+        last = len(infos) - 2
+        return [
+            {"step": t, "mode": "unrecorded",
+             "action": infer_action(infos[t], infos[t + 1], stop and t == last)}
+            for t in range(len(infos) - 1)
+        ]  # fmt: skip
+
     def frames(self) -> Iterator[ReplayFrame]:
         """One ReplayFrame per agent step, in order."""
         from objnav_mj.vlm.images import image_sha256
@@ -109,7 +136,7 @@ class EpisodeReplay:
         cfg = self.agent_config
         infos = self.view.infos
         prev: tuple[str, np.ndarray, float] | None = None
-        for t, record in enumerate(self.view.agent_steps):
+        for t, record in enumerate(self.records()):
             info = infos[min(t, len(infos) - 1)]
             rgb, depth, gps, compass = self.observe(info)
             if prev is not None and prev[0] == "MOVE_FORWARD":

@@ -38,14 +38,14 @@ def write_video(
     from objnav_mj.bench.viz.frames import compose_frame, outcome_banner
     from objnav_mj.bench.viz.replay import EpisodeReplay
 
-    if not view.agent_steps:
-        raise VizError(f"{view.step_path}: no agent step records (nothing to show)")
+    if len(view.infos) < 2:
+        raise VizError(f"{view.step_path}: fewer than two recorded poses (nothing to show)")
     if fps <= 0:
         raise VizError(f"fps must be positive, got {fps}")
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    n_steps = len(view.agent_steps)
     replay = EpisodeReplay(view)
+    n_steps = len(replay.records())
     checked = mismatched = written = 0
     last = None
     writer = imageio.get_writer(
