@@ -146,6 +146,13 @@ class RoomGrid:
         return labels == door_labels.pop()
 
 
+def _rect_gap(a: Rect, b: Rect) -> float:
+    """Clearance between two rectangles (negative when they overlap)."""
+    gx = max(a.x0 - b.x1, b.x0 - a.x1)
+    gy = max(a.y0 - b.y1, b.y0 - a.y1)
+    return max(gx, gy)
+
+
 def _approachable(reach: np.ndarray, grid: RoomGrid, footprint: Rect) -> bool:
     return bool(reach[grid.slices(footprint, APPROACH_DIST)].any())
 
@@ -281,8 +288,10 @@ class RoomFurnisher:
             return _inside(fp, anchor.footprint, tol=0.02)
         if not placed.model.collide:
             return True
-        sl = self.grid.slices(fp, CLEARANCE)
-        if self.grid.occ[sl].any() or self.grid.keepout[self.grid.slices(fp)].any():
+        for other in self.placed:  # exact rectangles: grid cells are coarser than the gaps
+            if other.floor_standing and _rect_gap(fp, other.footprint) < CLEARANCE - 1e-6:
+                return False
+        if self.grid.keepout[self.grid.slices(fp)].any():
             return False
         occ = self.grid.occ.copy()
         occ[self.grid.slices(fp)] = True

@@ -39,8 +39,8 @@ kitchen:
   objects:
     - {category: refrigerator, prob: 0.97, count: [1, 1], place: corner}
     - {category: counter, name: counter, prob: 1.0, count: [1, 2], place: wall}
-    - {category: stove, prob: 0.95, count: [1, 1], place: beside, anchor: counter, gap: [0.02, 0.04]}
-    - {category: sink, variant: kitchen, prob: 0.95, count: [1, 1], place: beside, anchor: counter, gap: [0.02, 0.04]}
+    - {category: stove, name: counter, prob: 0.95, count: [1, 1], place: beside, anchor: counter, gap: [0.02, 0.04], fallback: wall, tries: 40}
+    - {category: sink, variant: kitchen, prob: 0.95, count: [1, 1], place: beside, anchor: counter, gap: [0.02, 0.04], fallback: wall, tries: 40}
     - {category: table, variant: small, name: table, prob: 0.6, count: [1, 1], place: middle}
     - {category: chair, prob: 1.0, count: [2, 3], place: around, anchor: table, gap: [0.05, 0.12]}
     - {category: plant, prob: 0.35, count: [1, 1], place: corner}
