@@ -54,10 +54,13 @@ def main() -> None:
             model = load_model(xml)
             meta = load_metadata(xml.with_suffix(".json"))
             ego = EgoRenderer(model)
-            for view in room_views(model, meta, per_room=2, rng=np.random.default_rng(seed)):
+            for view in room_views(model, meta, per_room=3, rng=np.random.default_rng(seed)):
                 seen = ego.visible_categories(view.x, view.y, view.heading)
                 targets = {c: n for c, n in seen.items() if c in TARGET_CATEGORIES}
-                score = len(targets) * 100000 + sum(targets.values()) // 10
+                # many kinds of things in view, none filling the frame
+                crowded = max(seen.values(), default=0) > 0.35 * 640 * 480
+                score = (len(targets) * 100000 + len(seen) * 20000 + sum(targets.values()) // 10
+                         - (500000 if crowded else 0))
                 frame = ego.render(view.x, view.y, view.heading)
                 cands.setdefault(view.room_type, []).append((score, seed, frame, sorted(targets)))
             ego.close()
