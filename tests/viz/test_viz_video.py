@@ -101,3 +101,18 @@ def test_cli_show_episode_and_video(run_dir, episode_ids, tmp_path):
     assert bad.exit_code == 2 and "no finished episode 'nope'" in bad.output
     wrong = runner.invoke(main, ["video", str(run_dir), episode_ids[1], "--out", "x.gif"])
     assert wrong.exit_code == 2 and "*.mp4" in wrong.output
+
+
+def test_actions_are_read_off_poses_for_agents_without_records(run_dir, episode_ids):
+    """Without step records (the oracle keeps none) the replay infers each action from the
+    pose change; on a real run that must agree with what the agent recorded."""
+    view = load_episode_view(run_dir, episode_ids[0])
+    recorded = [s["action"] for s in view.agent_steps]
+    view.steps["agent_steps"] = []
+    replay = EpisodeReplay(view)
+    try:
+        inferred = [r["action"] for r in replay.records()]
+    finally:
+        replay.close()
+    assert inferred == recorded
+    assert len(set(recorded)) > 1  # the episode exercises more than one kind of action
