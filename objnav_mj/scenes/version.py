@@ -1,3 +1,3 @@
 """Version of the scene generator: bumped whenever the bytes it writes for a seed change."""
 
-GENERATOR_VERSION = "1.0.0"
+GENERATOR_VERSION = "1.1.0"
