@@ -170,7 +170,11 @@ class ObjectNavEnv(gym.Env):
         terminated = self.stop_called
         truncated = not terminated and self.num_steps >= c.max_steps
         self.done = terminated or truncated
-        obs = self._last_obs if action == Action.STOP and self._last_obs else self._observe()
+        if action == Action.STOP and self._last_obs is not None:  # pose unchanged: no render
+            obs = {k: (v.copy() if isinstance(v, np.ndarray) else v)
+                   for k, v in self._last_obs.items()}
+        else:
+            obs = self._observe()
         return obs, 0.0, terminated, truncated, self._info(obs)
 
     def _observe(self) -> dict[str, Any]:

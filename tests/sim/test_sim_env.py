@@ -129,3 +129,14 @@ def test_gym_make_registered_id(byo_episodes):
         assert env.render().shape == (480, 640, 3)
     finally:
         env.close()
+
+
+@pytest.mark.filterwarnings("ignore:.*infinity")
+def test_gymnasium_env_checker_passes(byo_episodes):
+    from gymnasium.utils.env_checker import check_env
+
+    env = ObjectNavEnv(SimConfig(), scenes_root=HERE, episodes=byo_episodes[:3])
+    try:
+        check_env(env, skip_render_check=True)
+    finally:
+        env.close()
