@@ -240,6 +240,8 @@ def test_ablate_runs_a_preset_resumably(tmp_path, mini_split):
         "--max-episodes",
         "2",
         "sim.max_steps=15",
+        "sim.width=320",
+        "sim.height=240",
         *mini_split.overrides(),
     ]
     res = CliRunner().invoke(main, args, catch_exceptions=False)
