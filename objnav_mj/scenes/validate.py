@@ -55,7 +55,7 @@ def load_model(xml_path: Path) -> mujoco.MjModel:
     try:
         return mujoco.MjModel.from_xml_path(str(xml_path))
     except ValueError as exc:
-        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else "unknown error"
+        msg = " ".join(str(exc).split()) or "unknown error"
         raise SceneFileError(
             f"{xml_path}: cannot load MJCF (truncated or corrupt?): {msg}"
         ) from exc
