@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 
-import mujoco
 import numpy as np
 
+from objnav_mj.sim.mj import mujoco
 from objnav_mj.sim.scene import SimScene
 
 

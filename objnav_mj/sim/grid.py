@@ -15,12 +15,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import cv2
-import mujoco
 import numpy as np
 from scipy import ndimage
 
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.footprint import Footprint, geom_footprint
+from objnav_mj.sim.mj import mujoco
 
 _SHIFT = 4  # sub-pixel bits for cv2 rasterisation
 _PAD = 0.5  # metres of grid padding around the house bounds

@@ -10,10 +10,10 @@ to MuJoCo geom ids and from there to instance ids (-1 for structure and backgrou
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 
 from objnav_mj.gl import make_gl_context
+from objnav_mj.sim.mj import mujoco
 from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
 
 _GL_CONTEXT: object | None = None

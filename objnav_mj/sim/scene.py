@@ -16,13 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from objnav_mj.gl import select_gl_backend
-
-select_gl_backend()
-
-import mujoco  # noqa: E402  (MUJOCO_GL must be set before the import)
-
-from objnav_mj.scenes.metadata import (  # noqa: E402
+from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
     SceneFileError,
     SceneMetadata,
@@ -30,8 +24,9 @@ from objnav_mj.scenes.metadata import (  # noqa: E402
     load_metadata,
     metadata_path_for,
 )
-from objnav_mj.sim.config import SimConfig  # noqa: E402
-from objnav_mj.types import TARGET_CATEGORIES  # noqa: E402
+from objnav_mj.sim.config import SimConfig
+from objnav_mj.sim.mj import mujoco
+from objnav_mj.types import TARGET_CATEGORIES
 
 log = logging.getLogger(__name__)
 
