@@ -75,7 +75,8 @@ def validate(path: Path, quiet: bool) -> None:
         else:
             bad += 1
             for problem in rep.problems:
-                click.echo(f"FAIL {rep.path}: {problem}", err=True)
+                where = "" if problem.startswith(rep.path) else f"{rep.path}: "
+                click.echo(f"FAIL {where}{problem}", err=True)
     click.echo(f"{len(reports) - bad}/{len(reports)} scenes valid")
     if bad:
         raise SystemExit(1)
