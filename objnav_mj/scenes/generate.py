@@ -13,7 +13,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from objnav_mj.scenes.floorplan import generate_floor_plan
+from objnav_mj.scenes.floorplan import FloorPlan, generate_floor_plan
 from objnav_mj.scenes.metadata import Door, Room, SceneMetadata, SceneObject, save_metadata
 from objnav_mj.scenes.mjcf import ObjectInstance, build_spec
 from objnav_mj.scenes.placement import furnish_room
@@ -33,13 +33,14 @@ def _r(v: float, nd: int = 4) -> float:
     return round(float(v), nd) + 0.0
 
 
-def _metadata(seed: int, plan: object, objects: list[ObjectInstance]) -> SceneMetadata:
-    b = plan.bounds  # type: ignore[attr-defined]
+def _metadata(seed: int, plan: FloorPlan, objects: list[ObjectInstance]) -> SceneMetadata:
+    """The sidecar metadata (numbers rounded so the JSON bytes are stable)."""
+    b = plan.bounds
     rooms = [Room(id=r.id, type=r.type, polygon=[(_r(x), _r(y)) for x, y in r.rect.polygon()])
-             for r in plan.rooms]  # type: ignore[attr-defined]
+             for r in plan.rooms]
     doors = [Door(id=d.id, room_a=d.room_a, room_b=d.room_b, p0=(_r(d.p0[0]), _r(d.p0[1])),
                   p1=(_r(d.p1[0]), _r(d.p1[1])), width=_r(d.width, 3))
-             for d in plan.doors]  # type: ignore[attr-defined]
+             for d in plan.doors]
     objs = []
     for inst in objects:
         p = inst.placed
@@ -59,6 +60,7 @@ def _metadata(seed: int, plan: object, objects: list[ObjectInstance]) -> SceneMe
 
 
 def _attempt(seed: int, attempt: int) -> tuple[str, SceneMetadata, list[str]]:
+    """One deterministic sample for (seed, attempt): MJCF text, metadata, validation problems."""
     rng = np.random.default_rng([seed, attempt])
     plan = generate_floor_plan(rng)
     priors = default_priors()
