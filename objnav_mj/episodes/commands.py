@@ -67,10 +67,13 @@ def verify_split(name: str, root: Path | None) -> None:
               help="Data root to write scenes/ and episodes/ into [the repository].")
 def freeze_split(name: str, root: Path | None) -> None:
     """Regenerate a split's scenes and episodes from its spec and write the manifest."""
-    from objnav_mj.episodes.splits import SplitError, build_split
+    from objnav_mj.episodes.splits import SplitError, build_split, get_spec
     from objnav_mj.paths import data_root
 
     try:
+        if root is None and not get_spec(name).frozen:
+            raise SplitError(f"split {name!r} is generated on demand, not committed: "
+                             f"pass --root DIR to write it somewhere")
         manifest = build_split(name, root or data_root())
     except SplitError as exc:
         raise click.ClickException(str(exc)) from exc
