@@ -183,15 +183,16 @@ def episode_assets(
     thumb = out / "thumbs" / f"{episode_id}.png"
     source = step_file_path(run_dir, episode_id)
     problem = None
-    if draw and (_stale(png, source) or (video and _stale(mp4, source))):
+    picture_stale = _stale(png, source) or _stale(thumb, png)
+    if draw and (picture_stale or (video and _stale(mp4, source))):
         try:
             from objnav_mj.bench.viz.loading import load_episode_view
 
             view = load_episode_view(run_dir, episode_id)
-            if _stale(png, source):
+            if picture_stale:
                 from objnav_mj.bench.viz.trajectory import draw_episode
 
-                draw_episode(view, png)
+                draw_episode(view, png, thumb_png=thumb, thumb_px=THUMB_PX)
             if video and _stale(mp4, source):
                 from objnav_mj.bench.viz.video import write_video
 
@@ -199,7 +200,7 @@ def episode_assets(
         except (VizError, SceneFileError, OSError) as exc:
             problem = str(exc).splitlines()[0]
             log.warning("%s: no picture for %s: %s", run_dir, episode_id, problem)
-    if png.exists() and _stale(thumb, png):
+    if png.exists() and _stale(thumb, png):  # not drawn here (draw=False): shrink the picture
         from PIL import Image
 
         thumb.parent.mkdir(parents=True, exist_ok=True)

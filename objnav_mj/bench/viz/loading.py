@@ -34,7 +34,7 @@ def agent_to_world(
     return pts @ rot.T + np.asarray(start_xy, dtype=np.float64)
 
 
-def scenes_root_of(config: Any, run_dir: Path) -> Path:  # noqa: ANN401 - RunConfig
+def scenes_root_of(config: Any) -> Path:  # noqa: ANN401 - RunConfig
     """The scenes root a run used (its config's scenes_root, else the repository's scenes/)."""
     from objnav_mj.bench.episode import resolve_data_paths
 
@@ -189,7 +189,7 @@ def load_episode_view(run_dir: Path, episode_id: str) -> EpisodeView:
         steps=steps,
         snapshot=snapshot,
         config=config,
-        scenes_root=scenes_root_of(config, run_dir),
+        scenes_root=scenes_root_of(config),
     )
 
 

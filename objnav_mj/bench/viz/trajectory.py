@@ -253,15 +253,26 @@ def plot_episode(view: EpisodeView, layers: Layers = Layers(), dpi: int = 100) -
 
 
 def draw_episode(
-    view: EpisodeView, out_png: Path, layers: Layers = Layers(), dpi: int = 100
+    view: EpisodeView,
+    out_png: Path,
+    layers: Layers = Layers(),
+    dpi: int = 100,
+    thumb_png: Path | None = None,
+    thumb_px: int = 360,
 ) -> Path:
-    """Write the episode picture as a PNG and return its path."""
+    """Write the episode picture as a PNG (and, if asked, a thumbnail of just the house axes,
+    `thumb_px` wide); return the picture's path."""
     import matplotlib.pyplot as plt
 
-    fig, _ = plot_episode(view, layers, dpi)
+    fig, ax = plot_episode(view, layers, dpi)
     out_png = Path(out_png)
     out_png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out_png, dpi=dpi)
+    if thumb_png is not None:
+        box = ax.get_window_extent(fig.canvas.get_renderer())
+        box = box.transformed(fig.dpi_scale_trans.inverted())
+        Path(thumb_png).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(thumb_png, dpi=thumb_px / max(box.width, 1e-3), bbox_inches=box)
     plt.close(fig)
     return out_png
 
