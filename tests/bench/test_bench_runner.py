@@ -239,6 +239,8 @@ def test_ablate_runs_a_preset_resumably(tmp_path, mini_split):
         "--no-progress",
         "--max-episodes",
         "2",
+        "--workers",
+        "1",
         "sim.max_steps=15",
         "sim.width=320",
         "sim.height=240",
