@@ -5,14 +5,16 @@
 #   scripts/make_reference_results.sh            # both splits
 #   scripts/make_reference_results.sh mini       # one split
 #
-# Runs go to runs/reference-<split>/ (resumable: rerun after an interruption); only the small
+# Runs go to runs/reference-<split>-<sha>/ (resumable: rerun after an interruption); only the small
 # files (config.yaml, episodes.jsonl, report tables) are copied into results/, not step files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 splits=("$@")
 [ ${#splits[@]} -eq 0 ] && splits=(mini val)
 for split in "${splits[@]}"; do
-  runs="runs/reference-${split}"
+  # one runs dir per version of the split's episode file: resumable, never mixed after a refreeze
+  sha=$(sha256sum "episodes/${split}.json.gz" | cut -c1-12)
+  runs="runs/reference-${split}-${sha}"
   objnav-bench ablate --preset baselines --split "${split}" --out "${runs}" --no-progress \
     > /dev/null
   dest="results/${split}"
