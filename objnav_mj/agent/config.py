@@ -94,7 +94,16 @@ class AgentConfig(BaseModel):
     lookahead_m: float = Field(0.6, gt=0)
     turn_threshold_deg: float = Field(20.0, gt=0, lt=180)
     # goal navigation
-    stop_radius_m: float = Field(0.75, gt=0)
+    stop_radius_m: float = Field(
+        0.9, gt=0, description="STOP when the target's near surface is this close and in view"
+    )
+    approach_min_m: float = Field(
+        0.72,
+        ge=0,
+        description="approach cells keep this far from the object (low objects "
+        "are only visible from a little way off: the camera cannot tilt)",
+    )
+    goal_stop_confirm_frames: int = Field(2, ge=1)
     goal_confirm_frames: int = Field(2, ge=1)
     goal_require_vlm: bool = True
     goal_give_up_steps: int = Field(80, ge=1)

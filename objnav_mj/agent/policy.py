@@ -93,6 +93,7 @@ class Agent:
         self.goal_xy: tuple[float, float] | None = None
         self.goal_pts: np.ndarray | None = None
         self.goal_near = False
+        self.goal_streak = 0
         self.goal_votes_for = 0
         self.goal_votes_against = 0
         self.goal_confirm = 0
@@ -292,6 +293,7 @@ class Agent:
             self._count_contradictions(dets, obs, gps, heading, thr)
         if best is None:
             self.goal_missing += 1
+            self.goal_streak = 0
             if self.mode != "goal" and self.goal_missing >= 3:
                 self.goal_confirm = 0
                 self.goal_vlm_agree = False
@@ -299,13 +301,16 @@ class Agent:
         pts, same, near = best
         self.goal_missing = 0
         self.goal_near = near
+        # the latest matched frame's points replace the old ones: one confused frame cannot
+        # leave a neighbouring object's points in the memory for good
+        self.goal_pts = pts
         if same:
             self.goal_confirm += 1
+            self.goal_streak += 1
             self.goal_votes_for += 1
-            self.goal_pts = np.concatenate([self.goal_pts, pts])[-3000:]
         else:
-            self.goal_pts = pts
             self.goal_confirm = 1
+            self.goal_streak = 1
             self.goal_vlm_agree = False
             self.goal_votes_for, self.goal_votes_against = 1, 0
         if vlm_found:
@@ -338,11 +343,10 @@ class Agent:
         if self.goal_pts is None or len(self.goal_pts) == 0:
             self.goal_xy = None
             return
+        # the point at the 5th percentile of distance: the near surface, minus edge outliers
         d = np.hypot(self.goal_pts[:, 0] - gps[0], self.goal_pts[:, 1] - gps[1])
-        self.goal_xy = (
-            float(self.goal_pts[int(np.argmin(d)), 0]),
-            float(self.goal_pts[int(np.argmin(d)), 1]),
-        )
+        k = int(np.argsort(d)[int(0.05 * (len(d) - 1))])
+        self.goal_xy = (float(self.goal_pts[k, 0]), float(self.goal_pts[k, 1]))
 
     def _goal_triggered(self) -> bool:
         cfg = self.config
@@ -540,7 +544,8 @@ class Agent:
             self._give_up_goal()
             return None
         d = math.dist(gps, self.goal_xy)
-        if self.goal_in_view and (self.goal_near or d <= cfg.stop_radius_m):
+        confirmed = self.goal_streak >= cfg.goal_stop_confirm_frames
+        if self.goal_in_view and confirmed and (self.goal_near or d <= cfg.stop_radius_m):
             return Action.STOP
         err = bearing_error(self.goal_xy, gps, heading)
         if d <= cfg.stop_radius_m:
@@ -588,7 +593,7 @@ class Agent:
         free = np.ones((h, w), np.uint8)
         free[rows[ok], cols[ok]] = 0
         e = cv2.distanceTransform(free, cv2.DIST_L2, 5) * grid.cell_m
-        near = reach & (e <= cfg.stop_radius_m - 0.15)
+        near = reach & (e <= cfg.stop_radius_m - 0.05) & (e >= cfg.approach_min_m)
         if near.any():
             i = int(np.argmin(np.where(near, grid.dist, np.inf)))
         else:
