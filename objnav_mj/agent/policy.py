@@ -551,9 +551,11 @@ class Agent:
         if d <= cfg.stop_radius_m:
             if abs(err) > math.radians(25.0):
                 return turn_towards(self.goal_xy, gps, heading)
+            # facing it from close by and not seeing it: it was not the target after all
             self.goal_near_miss += 1
             if self.goal_near_miss >= 3:
-                return Action.STOP
+                self._give_up_goal()
+                return None
             return Action.TURN_LEFT if self.goal_near_miss % 2 else Action.TURN_RIGHT
         self.since_plan += 1
         if (
