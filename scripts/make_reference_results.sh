@@ -9,6 +9,7 @@
 # files (config.yaml, episodes.jsonl, report tables) are copied into results/, not step files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+command -v objnav-bench > /dev/null || { echo "objnav-bench not found: pip install -e . (or activate the venv)" >&2; exit 2; }
 splits=("$@")
 [ ${#splits[@]} -eq 0 ] && splits=(mini val)
 for split in "${splits[@]}"; do
