@@ -114,7 +114,12 @@ def _run_options(fn: Any) -> Any:  # noqa: ANN401 - click decorator plumbing
 
 @click.command("run")
 @click.option("--agent", default=None, help=f"Agent: {' | '.join(AGENTS)} (full).")
-@click.option("--out", type=click.Path(path_type=Path), default=None, help="Run directory.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    default=None,
+    help="Run directory (default runs/<split>-<agent>[-<vlm>]).",
+)
 @click.option(
     "--config", "config_file", type=click.Path(path_type=Path), default=None, help="YAML config."
 )
