@@ -79,11 +79,19 @@ def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> 
     r0 = min(max(ar - half, 0), max(n - 2 * half, 0))
     c0 = min(max(ac - half, 0), max(n - 2 * half, 0))
     size = min(2 * half, n) // f * f
-    nav_f = omap.navigable(r0, r0 + size, c0, c0 + size)
-    unk_f = omap.explored[r0 : r0 + size, c0 : c0 + size] == 0
-    m = size // f
-    nav = nav_f.reshape(m, f, m, f).all(axis=(1, 3))
-    unknown = unk_f.reshape(m, f, m, f).any(axis=(1, 3))
+    # crop to what has been seen (plus a margin): unknown cells are never navigable, so
+    # this changes no result and keeps early steps cheap; the fixed window bounds the cost
+    br0, br1, bc0, bc1 = omap.explored_bounds(margin=2 * f)
+    r1, c1 = r0 + size, c0 + size
+    r0 = r0 + max((br0 - r0) // f, 0) * f
+    c0 = c0 + max((bc0 - c0) // f, 0) * f
+    r1 = r1 - max((r1 - br1) // f, 0) * f
+    c1 = c1 - max((c1 - bc1) // f, 0) * f
+    nav_f = omap.navigable(r0, r1, c0, c1)
+    unk_f = omap.explored[r0:r1, c0:c1] == 0
+    mr, mc = (r1 - r0) // f, (c1 - c0) // f
+    nav = nav_f.reshape(mr, f, mc, f).all(axis=(1, 3))
+    unknown = unk_f.reshape(mr, f, mc, f).any(axis=(1, 3))
     sr, sc = (ar - r0) // f, (ac - c0) // f
     # the agent's own cell and its neighbours are always usable (it stands there)
     nav[max(sr - 1, 0) : sr + 2, max(sc - 1, 0) : sc + 2] = True
@@ -130,9 +138,9 @@ def find_frontiers(grid: PlanGrid, min_cells_fine: int) -> list[Frontier]:
 def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
     """The fine value map averaged onto the planning window's cells."""
     f = grid.factor
-    m = grid.navigable.shape[0]
-    sub = value[grid.r0 : grid.r0 + m * f, grid.c0 : grid.c0 + m * f]
-    return sub.reshape(m, f, m, f).mean(axis=(1, 3))
+    mr, mc = grid.navigable.shape
+    sub = value[grid.r0 : grid.r0 + mr * f, grid.c0 : grid.c0 + mc * f]
+    return sub.reshape(mr, f, mc, f).mean(axis=(1, 3))
 
 
 def next_action(
