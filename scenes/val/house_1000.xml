@@ -305,13 +305,50 @@
       <geom name="obj23_stove_burner2" size="0.06 0.006" pos="0.225 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
       <geom name="obj23_stove_burner3" size="0.08 0.006" pos="-0.225 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
     </body>
-    <body name="obj24_cabinet" pos="5.699 7.004 0" quat="-0.707107 0 0 0.707107">
-      <geom name="obj24_cabinet_plinth" size="0.4125 0.209 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.179 0.119 0.059 1" material="mat_furniture"/>
-      <geom name="obj24_cabinet_body" size="0.4425 0.219 0.4845" pos="0 -0.01 0.5445" type="box" group="1" rgba="0.299 0.198 0.098 1" material="mat_furniture"/>
-      <geom name="obj24_cabinet_door0" size="0.2112 0.01 0.4595" pos="-0.2213 0.219 0.5295" type="box" group="1" rgba="0.317 0.21 0.104 1" material="mat_furniture"/>
-      <geom name="obj24_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.06 0.239 0.879" type="box" group="1" rgba="0.567 0.568 0.552 1" material="mat_furniture"/>
-      <geom name="obj24_cabinet_door1" size="0.2112 0.01 0.4595" pos="0.2213 0.219 0.5295" type="box" group="1" rgba="0.317 0.21 0.104 1" material="mat_furniture"/>
-      <geom name="obj24_cabinet_handle1" size="0.01 0.01 0.05" pos="0.06 0.239 0.879" type="box" group="1" rgba="0.567 0.568 0.552 1" material="mat_furniture"/>
+    <body name="obj24_sink" pos="6.805 7.67 0" quat="0 0 0 1">
+      <geom name="obj24_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.577 0.577 0.55 1" material="mat_furniture"/>
+      <geom name="obj24_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.961 0.962 0.916 1" material="mat_furniture"/>
+      <geom name="obj24_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.61 0.584 0.486 1" material="mat_furniture"/>
+      <geom name="obj24_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="1 1 0.971 1" material="mat_furniture"/>
+      <geom name="obj24_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.693 0.713 0.75 1" material="mat_furniture"/>
+      <geom name="obj24_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="1 1 0.971 1" material="mat_furniture"/>
+      <geom name="obj24_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.693 0.713 0.75 1" material="mat_furniture"/>
+      <geom name="obj24_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.604 0.602 0.628 1" material="mat_furniture"/>
+      <geom name="obj24_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.755 0.753 0.785 1" material="mat_furniture"/>
+      <geom name="obj24_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.755 0.753 0.785 1" material="mat_furniture"/>
+    </body>
+    <body name="obj25_table" pos="8.605 6.654 0">
+      <geom name="obj25_table_top" size="0.47 0.372 0.0175" pos="0 0 0.7305" type="box" group="1" rgba="0.691 0.531 0.379 1" material="mat_furniture"/>
+      <geom name="obj25_table_leg0" size="0.025 0.025 0.3565" pos="-0.415 -0.317 0.3565" type="box" group="1" rgba="0.587 0.451 0.322 1" material="mat_furniture"/>
+      <geom name="obj25_table_leg1" size="0.025 0.025 0.3565" pos="0.415 -0.317 0.3565" type="box" group="1" rgba="0.587 0.451 0.322 1" material="mat_furniture"/>
+      <geom name="obj25_table_leg2" size="0.025 0.025 0.3565" pos="0.415 0.317 0.3565" type="box" group="1" rgba="0.587 0.451 0.322 1" material="mat_furniture"/>
+      <geom name="obj25_table_leg3" size="0.025 0.025 0.3565" pos="-0.415 0.317 0.3565" type="box" group="1" rgba="0.587 0.451 0.322 1" material="mat_furniture"/>
+    </body>
+    <body name="obj26_chair" pos="7.809 6.612 0" quat="-0.707107 0 0 0.707107">
+      <geom name="obj26_chair_seat" size="0.2455 0.242 0.025" pos="0 0 0.438" type="box" group="1" rgba="0.37 0.184 0.157 1" material="mat_furniture"/>
+      <geom name="obj26_chair_leg0" size="0.02 0.02 0.2065" pos="-0.2255 -0.222 0.2065" type="box" group="1" rgba="0.336 0.167 0.143 1" material="mat_furniture"/>
+      <geom name="obj26_chair_leg1" size="0.02 0.02 0.2065" pos="0.2255 -0.222 0.2065" type="box" group="1" rgba="0.336 0.167 0.143 1" material="mat_furniture"/>
+      <geom name="obj26_chair_leg2" size="0.02 0.02 0.2065" pos="0.2255 0.222 0.2065" type="box" group="1" rgba="0.336 0.167 0.143 1" material="mat_furniture"/>
+      <geom name="obj26_chair_leg3" size="0.02 0.02 0.2065" pos="-0.2255 0.222 0.2065" type="box" group="1" rgba="0.336 0.167 0.143 1" material="mat_furniture"/>
+      <geom name="obj26_chair_back" size="0.2455 0.02 0.196" pos="0 -0.222 0.659" type="box" group="1" rgba="0.336 0.167 0.143 1" material="mat_furniture"/>
+    </body>
+    <body name="obj27_chair" pos="8.441 7.357 0" quat="0 0 0 1">
+      <geom name="obj27_chair_seat" size="0.2235 0.239 0.025" pos="0 0 0.447" type="box" group="1" rgba="0.508 0.478 0.52 1" material="mat_furniture"/>
+      <geom name="obj27_chair_leg0" size="0.02 0.02 0.211" pos="-0.2035 -0.219 0.211" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_leg1" size="0.02 0.02 0.211" pos="0.2035 -0.219 0.211" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_leg2" size="0.02 0.02 0.211" pos="0.2035 0.219 0.211" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_leg3" size="0.02 0.02 0.211" pos="-0.2035 0.219 0.211" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_backpost0" size="0.02 0.02 0.225" pos="-0.2035 -0.219 0.697" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_backpost1" size="0.02 0.02 0.225" pos="0.2035 -0.219 0.697" type="box" group="1" rgba="0.644 0.432 0.303 1" material="mat_furniture"/>
+      <geom name="obj27_chair_back" size="0.2235 0.0175 0.08" pos="0 -0.2215 0.842" type="box" group="1" rgba="0.508 0.478 0.52 1" material="mat_furniture"/>
+    </body>
+    <body name="obj28_cabinet" pos="5.681 6.401 0" quat="-0.707107 0 0 0.707107">
+      <geom name="obj28_cabinet_plinth" size="0.508 0.191 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.263 0.303 0.238 1" material="mat_furniture"/>
+      <geom name="obj28_cabinet_body" size="0.538 0.201 0.4755" pos="0 -0.01 0.5355" type="box" group="1" rgba="0.439 0.505 0.396 1" material="mat_furniture"/>
+      <geom name="obj28_cabinet_door0" size="0.259 0.01 0.4505" pos="-0.269 0.201 0.5205" type="box" group="1" rgba="0.465 0.535 0.42 1" material="mat_furniture"/>
+      <geom name="obj28_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.06 0.221 0.861" type="box" group="1" rgba="0.741 0.729 0.727 1" material="mat_furniture"/>
+      <geom name="obj28_cabinet_door1" size="0.259 0.01 0.4505" pos="0.269 0.201 0.5205" type="box" group="1" rgba="0.465 0.535 0.42 1" material="mat_furniture"/>
+      <geom name="obj28_cabinet_handle1" size="0.01 0.01 0.05" pos="0.06 0.221 0.861" type="box" group="1" rgba="0.741 0.729 0.727 1" material="mat_furniture"/>
     </body>
   </worldbody>
 </mujoco>

@@ -433,154 +433,164 @@
       <geom name="obj27_stove_hood" size="0.3 0.225 0.06" pos="0 -0.085 1.56" type="box" group="1" rgba="0.731 0.713 0.748 1" material="mat_furniture"/>
       <geom name="obj27_stove_chimney" size="0.13 0.125 0.44" pos="0 -0.185 2.06" type="box" group="1" rgba="0.731 0.713 0.748 1" material="mat_furniture"/>
     </body>
-    <body name="obj28_table" pos="7.303 1.494 0">
-      <geom name="obj28_table_top" size="0.4445 0.3565 0.0195" pos="0 0 0.7245" type="box" group="1" rgba="0.429 0.284 0.15 1" material="mat_furniture"/>
-      <geom name="obj28_table_pedestal" size="0.06 0.3525" pos="0 0 0.3525" type="cylinder" group="1" rgba="0.429 0.284 0.15 1" material="mat_furniture"/>
-      <geom name="obj28_table_foot" size="0.2223 0.1782 0.02" pos="0 0 0.02" type="box" group="1" rgba="0.429 0.284 0.15 1" material="mat_furniture"/>
+    <body name="obj28_table" pos="7.021 1.606 0">
+      <geom name="obj28_table_top" size="0.4545 0.355 0.0195" pos="0 0 0.7265" type="box" group="1" rgba="0.836 0.759 0.56 1" material="mat_furniture"/>
+      <geom name="obj28_table_leg0" size="0.025 0.3535" pos="-0.3995 -0.3 0.3535" type="cylinder" group="1" rgba="0.711 0.645 0.476 1" material="mat_furniture"/>
+      <geom name="obj28_table_leg1" size="0.025 0.3535" pos="0.3995 -0.3 0.3535" type="cylinder" group="1" rgba="0.711 0.645 0.476 1" material="mat_furniture"/>
+      <geom name="obj28_table_leg2" size="0.025 0.3535" pos="0.3995 0.3 0.3535" type="cylinder" group="1" rgba="0.711 0.645 0.476 1" material="mat_furniture"/>
+      <geom name="obj28_table_leg3" size="0.025 0.3535" pos="-0.3995 0.3 0.3535" type="cylinder" group="1" rgba="0.711 0.645 0.476 1" material="mat_furniture"/>
     </body>
-    <body name="obj29_chair" pos="8.091 1.581 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj29_chair_seat" size="0.2125 0.254 0.025" pos="0 0 0.449" type="box" group="1" rgba="0.647 0.375 0.282 1" material="mat_furniture"/>
-      <geom name="obj29_chair_leg0" size="0.02 0.212" pos="-0.1925 -0.234 0.212" type="cylinder" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_leg1" size="0.02 0.212" pos="0.1925 -0.234 0.212" type="cylinder" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_leg2" size="0.02 0.212" pos="0.1925 0.234 0.212" type="cylinder" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_leg3" size="0.02 0.212" pos="-0.1925 0.234 0.212" type="cylinder" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_backpost0" size="0.02 0.02 0.211" pos="-0.1925 -0.234 0.685" type="box" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_backpost1" size="0.02 0.02 0.211" pos="0.1925 -0.234 0.685" type="box" group="1" rgba="0.588 0.341 0.256 1" material="mat_furniture"/>
-      <geom name="obj29_chair_back" size="0.2125 0.0175 0.08" pos="0 -0.2365 0.816" type="box" group="1" rgba="0.647 0.375 0.282 1" material="mat_furniture"/>
+    <body name="obj29_chair" pos="7.806 1.577 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj29_chair_seat" size="0.213 0.226 0.025" pos="0 0 0.427" type="box" group="1" rgba="0.557 0.292 0.506 1" material="mat_furniture"/>
+      <geom name="obj29_chair_leg0" size="0.02 0.02 0.201" pos="-0.193 -0.206 0.201" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_leg1" size="0.02 0.02 0.201" pos="0.193 -0.206 0.201" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_leg2" size="0.02 0.02 0.201" pos="0.193 0.206 0.201" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_leg3" size="0.02 0.02 0.201" pos="-0.193 0.206 0.201" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_backpost0" size="0.02 0.02 0.1905" pos="-0.193 -0.206 0.6425" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_backpost1" size="0.02 0.02 0.1905" pos="0.193 -0.206 0.6425" type="box" group="1" rgba="0.538 0.366 0.255 1" material="mat_furniture"/>
+      <geom name="obj29_chair_back" size="0.213 0.0175 0.08" pos="0 -0.2085 0.753" type="box" group="1" rgba="0.557 0.292 0.506 1" material="mat_furniture"/>
     </body>
-    <body name="obj30_rug" pos="6.776 7.26 0">
-      <geom name="obj30_rug_base" size="0.878 0.584 0.002" pos="0 0 0.002" type="box" contype="0" conaffinity="0" group="1" rgba="0.595 0.214 0.151 1" material="mat_furniture"/>
-      <geom name="obj30_rug_pattern" size="0.728 0.434 0.001" pos="0 0 0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.773 0.278 0.196 1" material="mat_furniture"/>
+    <body name="obj30_chair" pos="6.925 0.965 0">
+      <geom name="obj30_chair_seat" size="0.2365 0.2235 0.025" pos="0 0 0.433" type="box" group="1" rgba="0.488 0.522 0.544 1" material="mat_furniture"/>
+      <geom name="obj30_chair_leg0" size="0.02 0.02 0.204" pos="-0.2165 -0.2035 0.204" type="box" group="1" rgba="0.45 0.273 0.176 1" material="mat_furniture"/>
+      <geom name="obj30_chair_leg1" size="0.02 0.02 0.204" pos="0.2165 -0.2035 0.204" type="box" group="1" rgba="0.45 0.273 0.176 1" material="mat_furniture"/>
+      <geom name="obj30_chair_leg2" size="0.02 0.02 0.204" pos="0.2165 0.2035 0.204" type="box" group="1" rgba="0.45 0.273 0.176 1" material="mat_furniture"/>
+      <geom name="obj30_chair_leg3" size="0.02 0.02 0.204" pos="-0.2165 0.2035 0.204" type="box" group="1" rgba="0.45 0.273 0.176 1" material="mat_furniture"/>
+      <geom name="obj30_chair_back" size="0.2365 0.02 0.244" pos="0 -0.2035 0.702" type="box" group="1" rgba="0.45 0.273 0.176 1" material="mat_furniture"/>
     </body>
-    <body name="obj31_sofa" pos="9.196 6.261 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj31_sofa_base" size="0.9445 0.4645 0.1315" pos="0 0 0.2115" type="box" group="1" rgba="0.138 0.376 0.355 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_back" size="0.9445 0.124 0.2555" pos="0 -0.3405 0.5985" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_arm0" size="0.0775 0.3405 0.1115" pos="-0.867 0.124 0.4545" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_arm1" size="0.0775 0.3405 0.1115" pos="0.867 0.124 0.4545" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_cushion0" size="0.3847 0.3355 0.05" pos="-0.3947 0.119 0.393" type="box" group="1" rgba="0.181 0.495 0.468 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_cushion1" size="0.3847 0.3355 0.05" pos="0.3947 0.119 0.393" type="box" group="1" rgba="0.181 0.495 0.468 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_leg0" size="0.025 0.04" pos="-0.8995 -0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_leg1" size="0.025 0.04" pos="0.8995 -0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_leg2" size="0.025 0.04" pos="0.8995 0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
-      <geom name="obj31_sofa_leg3" size="0.025 0.04" pos="-0.8995 0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
+    <body name="obj31_rug" pos="6.776 7.26 0">
+      <geom name="obj31_rug_base" size="0.878 0.584 0.002" pos="0 0 0.002" type="box" contype="0" conaffinity="0" group="1" rgba="0.595 0.214 0.151 1" material="mat_furniture"/>
+      <geom name="obj31_rug_pattern" size="0.728 0.434 0.001" pos="0 0 0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.773 0.278 0.196 1" material="mat_furniture"/>
     </body>
-    <body name="obj32_cabinet" pos="7.617 8.614 0" quat="0 0 0 1">
-      <geom name="obj32_cabinet_plinth" size="0.7875 0.1955 0.025" pos="0 -0.02 0.025" type="box" group="1" rgba="0.546 0.564 0.557 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_body" size="0.8175 0.2055 0.2225" pos="0 -0.01 0.2725" type="box" group="1" rgba="0.91 0.94 0.928 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_door0" size="0.2625 0.01 0.1975" pos="-0.545 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.3325 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_door1" size="0.2625 0.01 0.1975" pos="0 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_handle1" size="0.01 0.01 0.05" pos="-0.2125 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_door2" size="0.2625 0.01 0.1975" pos="0.545 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
-      <geom name="obj32_cabinet_handle2" size="0.01 0.01 0.05" pos="0.7575 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
+    <body name="obj32_sofa" pos="9.196 6.261 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj32_sofa_base" size="0.9445 0.4645 0.1315" pos="0 0 0.2115" type="box" group="1" rgba="0.138 0.376 0.355 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_back" size="0.9445 0.124 0.2555" pos="0 -0.3405 0.5985" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_arm0" size="0.0775 0.3405 0.1115" pos="-0.867 0.124 0.4545" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_arm1" size="0.0775 0.3405 0.1115" pos="0.867 0.124 0.4545" type="box" group="1" rgba="0.162 0.442 0.418 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_cushion0" size="0.3847 0.3355 0.05" pos="-0.3947 0.119 0.393" type="box" group="1" rgba="0.181 0.495 0.468 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_cushion1" size="0.3847 0.3355 0.05" pos="0.3947 0.119 0.393" type="box" group="1" rgba="0.181 0.495 0.468 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_leg0" size="0.025 0.04" pos="-0.8995 -0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_leg1" size="0.025 0.04" pos="0.8995 -0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_leg2" size="0.025 0.04" pos="0.8995 0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
+      <geom name="obj32_sofa_leg3" size="0.025 0.04" pos="-0.8995 0.4195 0.04" type="cylinder" group="1" rgba="0.26 0.183 0.144 1" material="mat_furniture"/>
     </body>
-    <body name="obj33_tv_monitor" pos="7.629 8.624 0.495" quat="0 0 0 1">
-      <geom name="obj33_tv_monitor_foot" size="0.258 0.11 0.01" pos="0 0 0.01" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
-      <geom name="obj33_tv_monitor_neck" size="0.03 0.015 0.045" pos="0 -0.015 0.065" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
-      <geom name="obj33_tv_monitor_bezel" size="0.645 0.02 0.3628" pos="0 -0.01 0.4228" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
-      <geom name="obj33_tv_monitor_screen" size="0.625 0.003 0.3428" pos="0 0.013 0.4228" type="box" group="1" rgba="0.273 0.62 0.541 1" material="mat_screen"/>
+    <body name="obj33_cabinet" pos="7.617 8.614 0" quat="0 0 0 1">
+      <geom name="obj33_cabinet_plinth" size="0.7875 0.1955 0.025" pos="0 -0.02 0.025" type="box" group="1" rgba="0.546 0.564 0.557 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_body" size="0.8175 0.2055 0.2225" pos="0 -0.01 0.2725" type="box" group="1" rgba="0.91 0.94 0.928 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_door0" size="0.2625 0.01 0.1975" pos="-0.545 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.3325 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_door1" size="0.2625 0.01 0.1975" pos="0 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_handle1" size="0.01 0.01 0.05" pos="-0.2125 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_door2" size="0.2625 0.01 0.1975" pos="0.545 0.2055 0.2575" type="box" group="1" rgba="0.965 0.996 0.984 1" material="mat_furniture"/>
+      <geom name="obj33_cabinet_handle2" size="0.01 0.01 0.05" pos="0.7575 0.2255 0.345" type="box" group="1" rgba="0.741 0.77 0.718 1" material="mat_furniture"/>
     </body>
-    <body name="obj34_chair" pos="6.028 7.942 0" quat="-0.707107 0 0 0.707107">
-      <geom name="obj34_chair_base" size="0.4385 0.4185 0.17" pos="0 0 0.23" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
-      <geom name="obj34_chair_seat" size="0.3095 0.3185 0.035" pos="0 0.08 0.435" type="box" group="1" rgba="0.249 0.322 0.584 1" material="mat_furniture"/>
-      <geom name="obj34_chair_back" size="0.4385 0.09 0.272" pos="0 -0.3285 0.672" type="box" group="1" rgba="0.203 0.264 0.478 1" material="mat_furniture"/>
-      <geom name="obj34_chair_arm0" size="0.0645 0.3285 0.11" pos="-0.374 0.09 0.51" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
-      <geom name="obj34_chair_arm1" size="0.0645 0.3285 0.11" pos="0.374 0.09 0.51" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
-      <geom name="obj34_chair_leg0" size="0.025 0.03" pos="-0.4135 -0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
-      <geom name="obj34_chair_leg1" size="0.025 0.03" pos="0.4135 -0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
-      <geom name="obj34_chair_leg2" size="0.025 0.03" pos="0.4135 0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
-      <geom name="obj34_chair_leg3" size="0.025 0.03" pos="-0.4135 0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
+    <body name="obj34_tv_monitor" pos="7.629 8.624 0.495" quat="0 0 0 1">
+      <geom name="obj34_tv_monitor_foot" size="0.258 0.11 0.01" pos="0 0 0.01" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
+      <geom name="obj34_tv_monitor_neck" size="0.03 0.015 0.045" pos="0 -0.015 0.065" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
+      <geom name="obj34_tv_monitor_bezel" size="0.645 0.02 0.3628" pos="0 -0.01 0.4228" type="box" group="1" rgba="0.206 0.185 0.201 1" material="mat_furniture"/>
+      <geom name="obj34_tv_monitor_screen" size="0.625 0.003 0.3428" pos="0 0.013 0.4228" type="box" group="1" rgba="0.273 0.62 0.541 1" material="mat_screen"/>
     </body>
-    <body name="obj35_plant" pos="9.38 3.28 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj35_plant_pot" size="0.176 0.153" pos="0 0 0.153" type="cylinder" group="1" rgba="0.869 0.9 0.918 1" material="mat_furniture"/>
-      <geom name="obj35_plant_soil" size="0.1584 0.01" pos="0 0 0.306" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj35_plant_stem" size="0.02 0.388" pos="0 0 0.694" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj35_plant_leaves0" size="0.28 0.28 0.364" pos="0 0 1.082" type="ellipsoid" group="1" rgba="0.265 0.508 0.189 1" material="mat_furniture"/>
+    <body name="obj35_chair" pos="6.028 7.942 0" quat="-0.707107 0 0 0.707107">
+      <geom name="obj35_chair_base" size="0.4385 0.4185 0.17" pos="0 0 0.23" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
+      <geom name="obj35_chair_seat" size="0.3095 0.3185 0.035" pos="0 0.08 0.435" type="box" group="1" rgba="0.249 0.322 0.584 1" material="mat_furniture"/>
+      <geom name="obj35_chair_back" size="0.4385 0.09 0.272" pos="0 -0.3285 0.672" type="box" group="1" rgba="0.203 0.264 0.478 1" material="mat_furniture"/>
+      <geom name="obj35_chair_arm0" size="0.0645 0.3285 0.11" pos="-0.374 0.09 0.51" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
+      <geom name="obj35_chair_arm1" size="0.0645 0.3285 0.11" pos="0.374 0.09 0.51" type="box" group="1" rgba="0.226 0.293 0.531 1" material="mat_furniture"/>
+      <geom name="obj35_chair_leg0" size="0.025 0.03" pos="-0.4135 -0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
+      <geom name="obj35_chair_leg1" size="0.025 0.03" pos="0.4135 -0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
+      <geom name="obj35_chair_leg2" size="0.025 0.03" pos="0.4135 0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
+      <geom name="obj35_chair_leg3" size="0.025 0.03" pos="-0.4135 0.3935 0.03" type="cylinder" group="1" rgba="0.418 0.302 0.164 1" material="mat_furniture"/>
     </body>
-    <body name="obj36_plant" pos="5.814 8.626 0" quat="0 0 0 1">
-      <geom name="obj36_plant_pot" size="0.198 0.1735" pos="0 0 0.1735" type="cylinder" group="1" rgba="0.902 0.895 0.896 1" material="mat_furniture"/>
-      <geom name="obj36_plant_soil" size="0.1782 0.01" pos="0 0 0.347" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj36_plant_stem" size="0.02 0.4685" pos="0 0 0.8155" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj36_plant_leaves0" size="0.167 0.167 0.217" pos="0 0 1.284" type="ellipsoid" group="1" rgba="0.149 0.491 0.125 1" material="mat_furniture"/>
-      <geom name="obj36_plant_leaves1" size="0.199 0.199 0.259" pos="0 0 1.034" type="ellipsoid" group="1" rgba="0.134 0.442 0.113 1" material="mat_furniture"/>
-      <geom name="obj36_plant_leaves2" size="0.204 0.204 0.265" pos="0 0 0.784" type="ellipsoid" group="1" rgba="0.119 0.393 0.1 1" material="mat_furniture"/>
+    <body name="obj36_plant" pos="9.38 3.28 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj36_plant_pot" size="0.176 0.153" pos="0 0 0.153" type="cylinder" group="1" rgba="0.869 0.9 0.918 1" material="mat_furniture"/>
+      <geom name="obj36_plant_soil" size="0.1584 0.01" pos="0 0 0.306" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
+      <geom name="obj36_plant_stem" size="0.02 0.388" pos="0 0 0.694" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
+      <geom name="obj36_plant_leaves0" size="0.28 0.28 0.364" pos="0 0 1.082" type="ellipsoid" group="1" rgba="0.265 0.508 0.189 1" material="mat_furniture"/>
     </body>
-    <body name="obj37_plant" pos="9.362 8.532 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj37_plant_pot" size="0.131 0.1385" pos="0 0 0.1385" type="cylinder" group="1" rgba="0.327 0.312 0.359 1" material="mat_furniture"/>
-      <geom name="obj37_plant_soil" size="0.1179 0.01" pos="0 0 0.277" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj37_plant_stem" size="0.02 0.2085" pos="0 0 0.4855" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj37_plant_leaves0" size="0.298 0.298 0.387" pos="0 0 0.694" type="ellipsoid" group="1" rgba="0.188 0.416 0.162 1" material="mat_furniture"/>
+    <body name="obj37_plant" pos="5.814 8.626 0" quat="0 0 0 1">
+      <geom name="obj37_plant_pot" size="0.198 0.1735" pos="0 0 0.1735" type="cylinder" group="1" rgba="0.902 0.895 0.896 1" material="mat_furniture"/>
+      <geom name="obj37_plant_soil" size="0.1782 0.01" pos="0 0 0.347" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
+      <geom name="obj37_plant_stem" size="0.02 0.4685" pos="0 0 0.8155" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
+      <geom name="obj37_plant_leaves0" size="0.167 0.167 0.217" pos="0 0 1.284" type="ellipsoid" group="1" rgba="0.149 0.491 0.125 1" material="mat_furniture"/>
+      <geom name="obj37_plant_leaves1" size="0.199 0.199 0.259" pos="0 0 1.034" type="ellipsoid" group="1" rgba="0.134 0.442 0.113 1" material="mat_furniture"/>
+      <geom name="obj37_plant_leaves2" size="0.204 0.204 0.265" pos="0 0 0.784" type="ellipsoid" group="1" rgba="0.119 0.393 0.1 1" material="mat_furniture"/>
     </body>
-    <body name="obj38_desk" pos="7.869 11.707 0" quat="0 0 0 1">
-      <geom name="obj38_desk_top" size="0.5895 0.333 0.015" pos="0 0 0.733" type="box" group="1" rgba="0.953 0.903 0.934 1" material="mat_furniture"/>
-      <geom name="obj38_desk_side0" size="0.015 0.318 0.359" pos="-0.5745 -0.015 0.359" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
-      <geom name="obj38_desk_drawers" size="0.21 0.318 0.359" pos="0.3795 -0.015 0.359" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
-      <geom name="obj38_desk_drawerfront" size="0.19 0.01 0.075" pos="0.3795 0.313 0.623" type="box" group="1" rgba="1 0.993 1 1" material="mat_furniture"/>
-      <geom name="obj38_desk_modesty" size="0.3645 0.01 0.184" pos="-0.195 -0.323 0.534" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
+    <body name="obj38_plant" pos="9.362 8.532 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj38_plant_pot" size="0.131 0.1385" pos="0 0 0.1385" type="cylinder" group="1" rgba="0.327 0.312 0.359 1" material="mat_furniture"/>
+      <geom name="obj38_plant_soil" size="0.1179 0.01" pos="0 0 0.277" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
+      <geom name="obj38_plant_stem" size="0.02 0.2085" pos="0 0 0.4855" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
+      <geom name="obj38_plant_leaves0" size="0.298 0.298 0.387" pos="0 0 0.694" type="ellipsoid" group="1" rgba="0.188 0.416 0.162 1" material="mat_furniture"/>
     </body>
-    <body name="obj39_chair" pos="7.869 11.004 0">
-      <geom name="obj39_chair_base" size="0.287 0.03" pos="0 0 0.03" type="cylinder" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
-      <geom name="obj39_chair_column" size="0.03 0.235" pos="0 0 0.235" type="cylinder" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
-      <geom name="obj39_chair_seat" size="0.287 0.287 0.04" pos="0 0 0.51" type="box" group="1" rgba="0.438 0.142 0.104 1" material="mat_furniture"/>
-      <geom name="obj39_chair_back" size="0.257 0.035 0.24" pos="0 -0.252 0.83" type="box" group="1" rgba="0.438 0.142 0.104 1" material="mat_furniture"/>
-      <geom name="obj39_chair_backpost" size="0.03 0.02 0.045" pos="0 -0.267 0.565" type="box" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
+    <body name="obj39_desk" pos="7.869 11.707 0" quat="0 0 0 1">
+      <geom name="obj39_desk_top" size="0.5895 0.333 0.015" pos="0 0 0.733" type="box" group="1" rgba="0.953 0.903 0.934 1" material="mat_furniture"/>
+      <geom name="obj39_desk_side0" size="0.015 0.318 0.359" pos="-0.5745 -0.015 0.359" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
+      <geom name="obj39_desk_drawers" size="0.21 0.318 0.359" pos="0.3795 -0.015 0.359" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
+      <geom name="obj39_desk_drawerfront" size="0.19 0.01 0.075" pos="0.3795 0.313 0.623" type="box" group="1" rgba="1 0.993 1 1" material="mat_furniture"/>
+      <geom name="obj39_desk_modesty" size="0.3645 0.01 0.184" pos="-0.195 -0.323 0.534" type="box" group="1" rgba="0.81 0.768 0.794 1" material="mat_furniture"/>
     </body>
-    <body name="obj40_tv_monitor" pos="7.774 11.667 0.748" quat="0 0 0 1">
-      <geom name="obj40_tv_monitor_foot" size="0.1028 0.11 0.01" pos="0 0 0.01" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
-      <geom name="obj40_tv_monitor_neck" size="0.03 0.015 0.075" pos="0 -0.015 0.095" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
-      <geom name="obj40_tv_monitor_bezel" size="0.257 0.02 0.1446" pos="0 -0.01 0.2646" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
-      <geom name="obj40_tv_monitor_screen" size="0.237 0.003 0.1246" pos="0 0.013 0.2646" type="box" group="1" rgba="0.525 0.701 0.877 1" material="mat_screen"/>
+    <body name="obj40_chair" pos="7.869 11.004 0">
+      <geom name="obj40_chair_base" size="0.287 0.03" pos="0 0 0.03" type="cylinder" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
+      <geom name="obj40_chair_column" size="0.03 0.235" pos="0 0 0.235" type="cylinder" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
+      <geom name="obj40_chair_seat" size="0.287 0.287 0.04" pos="0 0 0.51" type="box" group="1" rgba="0.438 0.142 0.104 1" material="mat_furniture"/>
+      <geom name="obj40_chair_back" size="0.257 0.035 0.24" pos="0 -0.252 0.83" type="box" group="1" rgba="0.438 0.142 0.104 1" material="mat_furniture"/>
+      <geom name="obj40_chair_backpost" size="0.03 0.02 0.045" pos="0 -0.267 0.565" type="box" group="1" rgba="0.186 0.169 0.182 1" material="mat_furniture"/>
     </body>
-    <body name="obj41_shelf" pos="6.725 11.877 0" quat="0 0 0 1">
-      <geom name="obj41_shelf_back" size="0.399 0.01 0.8335" pos="0 -0.1525 0.8335" type="box" group="1" rgba="0.468 0.277 0.19 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_side0" size="0.0125 0.1625 0.8335" pos="-0.3865 0 0.8335" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_side1" size="0.0125 0.1625 0.8335" pos="0.3865 0 0.8335" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_board0" size="0.374 0.1525 0.0125" pos="0 0.01 0.0125" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_books0" size="0.2111 0.1275 0.129" pos="-0.0619 -0.005 0.154" type="box" group="1" rgba="0.244 0.394 0.504 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_board1" size="0.374 0.1525 0.0125" pos="0 0.01 0.4293" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_books1" size="0.2528 0.1275 0.1205" pos="-0.0702 -0.005 0.5623" type="box" group="1" rgba="0.796 0.642 0.549 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_board2" size="0.374 0.1525 0.0125" pos="0 0.01 0.846" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_books2" size="0.1941 0.1275 0.1015" pos="-0.0659 -0.005 0.96" type="box" group="1" rgba="0.57 0.268 0.405 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_board3" size="0.374 0.1525 0.0125" pos="0 0.01 1.2628" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_books3" size="0.1897 0.1275 0.118" pos="-0.0173 -0.005 1.3933" type="box" group="1" rgba="0.28 0.204 0.239 1" material="mat_furniture"/>
-      <geom name="obj41_shelf_board4" size="0.374 0.1525 0.0125" pos="0 0.01 1.6545" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+    <body name="obj41_tv_monitor" pos="7.774 11.667 0.748" quat="0 0 0 1">
+      <geom name="obj41_tv_monitor_foot" size="0.1028 0.11 0.01" pos="0 0 0.01" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
+      <geom name="obj41_tv_monitor_neck" size="0.03 0.015 0.075" pos="0 -0.015 0.095" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
+      <geom name="obj41_tv_monitor_bezel" size="0.257 0.02 0.1446" pos="0 -0.01 0.2646" type="box" group="1" rgba="0.057 0.059 0.052 1" material="mat_furniture"/>
+      <geom name="obj41_tv_monitor_screen" size="0.237 0.003 0.1246" pos="0 0.013 0.2646" type="box" group="1" rgba="0.525 0.701 0.877 1" material="mat_screen"/>
     </body>
-    <body name="obj42_shelf" pos="8.802 9.154 0">
-      <geom name="obj42_shelf_back" size="0.3835 0.01 0.7835" pos="0 -0.1735 0.7835" type="box" group="1" rgba="0.579 0.458 0.295 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_side0" size="0.0125 0.1835 0.7835" pos="-0.371 0 0.7835" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_side1" size="0.0125 0.1835 0.7835" pos="0.371 0 0.7835" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_board0" size="0.3585 0.1735 0.0125" pos="0 0.01 0.0125" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_board1" size="0.3585 0.1735 0.0125" pos="0 0.01 0.5348" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_board2" size="0.3585 0.1735 0.0125" pos="0 0.01 1.0572" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_books2" size="0.2782 0.1485 0.138" pos="-0.0713 -0.005 1.2077" type="box" group="1" rgba="0.198 0.342 0.533 1" material="mat_furniture"/>
-      <geom name="obj42_shelf_board3" size="0.3585 0.1735 0.0125" pos="0 0.01 1.5545" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+    <body name="obj42_shelf" pos="6.725 11.877 0" quat="0 0 0 1">
+      <geom name="obj42_shelf_back" size="0.399 0.01 0.8335" pos="0 -0.1525 0.8335" type="box" group="1" rgba="0.468 0.277 0.19 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_side0" size="0.0125 0.1625 0.8335" pos="-0.3865 0 0.8335" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_side1" size="0.0125 0.1625 0.8335" pos="0.3865 0 0.8335" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_board0" size="0.374 0.1525 0.0125" pos="0 0.01 0.0125" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_books0" size="0.2111 0.1275 0.129" pos="-0.0619 -0.005 0.154" type="box" group="1" rgba="0.244 0.394 0.504 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_board1" size="0.374 0.1525 0.0125" pos="0 0.01 0.4293" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_books1" size="0.2528 0.1275 0.1205" pos="-0.0702 -0.005 0.5623" type="box" group="1" rgba="0.796 0.642 0.549 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_board2" size="0.374 0.1525 0.0125" pos="0 0.01 0.846" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_books2" size="0.1941 0.1275 0.1015" pos="-0.0659 -0.005 0.96" type="box" group="1" rgba="0.57 0.268 0.405 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_board3" size="0.374 0.1525 0.0125" pos="0 0.01 1.2628" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_books3" size="0.1897 0.1275 0.118" pos="-0.0173 -0.005 1.3933" type="box" group="1" rgba="0.28 0.204 0.239 1" material="mat_furniture"/>
+      <geom name="obj42_shelf_board4" size="0.374 0.1525 0.0125" pos="0 0.01 1.6545" type="box" group="1" rgba="0.585 0.346 0.238 1" material="mat_furniture"/>
     </body>
-    <body name="obj43_plant" pos="9.442 9.188 0">
-      <geom name="obj43_plant_pot" size="0.128 0.177" pos="0 0 0.177" type="cylinder" group="1" rgba="0.571 0.413 0.297 1" material="mat_furniture"/>
-      <geom name="obj43_plant_soil" size="0.1152 0.01" pos="0 0 0.354" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj43_plant_stem" size="0.02 0.1865" pos="0 0 0.5405" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj43_plant_leaves0" size="0.218 0.218 0.283" pos="0 0 0.727" type="ellipsoid" group="1" rgba="0.183 0.493 0.215 1" material="mat_furniture"/>
+    <body name="obj43_shelf" pos="8.802 9.154 0">
+      <geom name="obj43_shelf_back" size="0.3835 0.01 0.7835" pos="0 -0.1735 0.7835" type="box" group="1" rgba="0.579 0.458 0.295 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_side0" size="0.0125 0.1835 0.7835" pos="-0.371 0 0.7835" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_side1" size="0.0125 0.1835 0.7835" pos="0.371 0 0.7835" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_board0" size="0.3585 0.1735 0.0125" pos="0 0.01 0.0125" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_board1" size="0.3585 0.1735 0.0125" pos="0 0.01 0.5348" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_board2" size="0.3585 0.1735 0.0125" pos="0 0.01 1.0572" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_books2" size="0.2782 0.1485 0.138" pos="-0.0713 -0.005 1.2077" type="box" group="1" rgba="0.198 0.342 0.533 1" material="mat_furniture"/>
+      <geom name="obj43_shelf_board3" size="0.3585 0.1735 0.0125" pos="0 0.01 1.5545" type="box" group="1" rgba="0.724 0.572 0.369 1" material="mat_furniture"/>
     </body>
-    <body name="obj44_bed" pos="7.807 14.312 0" quat="0 0 0 1">
-      <geom name="obj44_bed_frame" size="0.925 0.9975 0.1165" pos="0 0.03 0.1665" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
-      <geom name="obj44_bed_headboard" size="0.945 0.03 0.5765" pos="0 -0.9975 0.5765" type="box" group="1" rgba="0.379 0.259 0.125 1" material="mat_furniture"/>
-      <geom name="obj44_bed_mattress" size="0.895 0.9725 0.118" pos="0 0.025 0.401" type="box" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
-      <geom name="obj44_bed_blanket" size="0.915 0.6725 0.055" pos="0 0.345 0.494" type="box" group="1" rgba="0.592 0.445 0.648 1" material="mat_furniture"/>
-      <geom name="obj44_bed_leg0" size="0.03 0.03 0.025" pos="-0.895 -0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
-      <geom name="obj44_bed_leg1" size="0.03 0.03 0.025" pos="0.895 -0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
-      <geom name="obj44_bed_leg2" size="0.03 0.03 0.025" pos="0.895 0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
-      <geom name="obj44_bed_leg3" size="0.03 0.03 0.025" pos="-0.895 0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
-      <geom name="obj44_bed_pillow0" size="0.3825 0.17 0.07" pos="-0.4125 -0.7275 0.569" type="ellipsoid" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
-      <geom name="obj44_bed_pillow1" size="0.3825 0.17 0.07" pos="0.4125 -0.7275 0.569" type="ellipsoid" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
-      <geom name="obj44_bed_footboard" size="0.925 0.025 0.2995" pos="0 1.0025 0.2995" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+    <body name="obj44_plant" pos="9.442 9.188 0">
+      <geom name="obj44_plant_pot" size="0.128 0.177" pos="0 0 0.177" type="cylinder" group="1" rgba="0.571 0.413 0.297 1" material="mat_furniture"/>
+      <geom name="obj44_plant_soil" size="0.1152 0.01" pos="0 0 0.354" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
+      <geom name="obj44_plant_stem" size="0.02 0.1865" pos="0 0 0.5405" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
+      <geom name="obj44_plant_leaves0" size="0.218 0.218 0.283" pos="0 0 0.727" type="ellipsoid" group="1" rgba="0.183 0.493 0.215 1" material="mat_furniture"/>
     </body>
-    <body name="obj45_wardrobe" pos="6.923 12.479 0">
-      <geom name="obj45_wardrobe_plinth" size="0.655 0.279 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.361 0.266 0.181 1" material="mat_furniture"/>
-      <geom name="obj45_wardrobe_body" size="0.685 0.289 0.951" pos="0 -0.01 1.011" type="box" group="1" rgba="0.601 0.443 0.302 1" material="mat_furniture"/>
-      <geom name="obj45_wardrobe_door0" size="0.3325 0.01 0.926" pos="-0.3425 0.289 0.996" type="box" group="1" rgba="0.637 0.47 0.32 1" material="mat_furniture"/>
-      <geom name="obj45_wardrobe_handle0" size="0.01 0.01 0.05" pos="-0.06 0.309 1.812" type="box" group="1" rgba="0.199 0.168 0.181 1" material="mat_furniture"/>
-      <geom name="obj45_wardrobe_door1" size="0.3325 0.01 0.926" pos="0.3425 0.289 0.996" type="box" group="1" rgba="0.637 0.47 0.32 1" material="mat_furniture"/>
-      <geom name="obj45_wardrobe_handle1" size="0.01 0.01 0.05" pos="0.06 0.309 1.812" type="box" group="1" rgba="0.199 0.168 0.181 1" material="mat_furniture"/>
+    <body name="obj45_bed" pos="7.807 14.312 0" quat="0 0 0 1">
+      <geom name="obj45_bed_frame" size="0.925 0.9975 0.1165" pos="0 0.03 0.1665" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+      <geom name="obj45_bed_headboard" size="0.945 0.03 0.5765" pos="0 -0.9975 0.5765" type="box" group="1" rgba="0.379 0.259 0.125 1" material="mat_furniture"/>
+      <geom name="obj45_bed_mattress" size="0.895 0.9725 0.118" pos="0 0.025 0.401" type="box" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
+      <geom name="obj45_bed_blanket" size="0.915 0.6725 0.055" pos="0 0.345 0.494" type="box" group="1" rgba="0.592 0.445 0.648 1" material="mat_furniture"/>
+      <geom name="obj45_bed_leg0" size="0.03 0.03 0.025" pos="-0.895 -0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+      <geom name="obj45_bed_leg1" size="0.03 0.03 0.025" pos="0.895 -0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+      <geom name="obj45_bed_leg2" size="0.03 0.03 0.025" pos="0.895 0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+      <geom name="obj45_bed_leg3" size="0.03 0.03 0.025" pos="-0.895 0.9975 0.025" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+      <geom name="obj45_bed_pillow0" size="0.3825 0.17 0.07" pos="-0.4125 -0.7275 0.569" type="ellipsoid" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
+      <geom name="obj45_bed_pillow1" size="0.3825 0.17 0.07" pos="0.4125 -0.7275 0.569" type="ellipsoid" group="1" rgba="0.869 0.896 0.913 1" material="mat_furniture"/>
+      <geom name="obj45_bed_footboard" size="0.925 0.025 0.2995" pos="0 1.0025 0.2995" type="box" group="1" rgba="0.421 0.288 0.139 1" material="mat_furniture"/>
+    </body>
+    <body name="obj46_wardrobe" pos="6.923 12.479 0">
+      <geom name="obj46_wardrobe_plinth" size="0.655 0.279 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.361 0.266 0.181 1" material="mat_furniture"/>
+      <geom name="obj46_wardrobe_body" size="0.685 0.289 0.951" pos="0 -0.01 1.011" type="box" group="1" rgba="0.601 0.443 0.302 1" material="mat_furniture"/>
+      <geom name="obj46_wardrobe_door0" size="0.3325 0.01 0.926" pos="-0.3425 0.289 0.996" type="box" group="1" rgba="0.637 0.47 0.32 1" material="mat_furniture"/>
+      <geom name="obj46_wardrobe_handle0" size="0.01 0.01 0.05" pos="-0.06 0.309 1.812" type="box" group="1" rgba="0.199 0.168 0.181 1" material="mat_furniture"/>
+      <geom name="obj46_wardrobe_door1" size="0.3325 0.01 0.926" pos="0.3425 0.289 0.996" type="box" group="1" rgba="0.637 0.47 0.32 1" material="mat_furniture"/>
+      <geom name="obj46_wardrobe_handle1" size="0.01 0.01 0.05" pos="0.06 0.309 1.812" type="box" group="1" rgba="0.199 0.168 0.181 1" material="mat_furniture"/>
     </body>
   </worldbody>
 </mujoco>

@@ -537,38 +537,52 @@
       <geom name="obj42_stove_hood" size="0.375 0.225 0.06" pos="0 -0.085 1.56" type="box" group="1" rgba="0.587 0.543 0.585 1" material="mat_furniture"/>
       <geom name="obj42_stove_chimney" size="0.13 0.125 0.44" pos="0 -0.185 2.06" type="box" group="1" rgba="0.587 0.543 0.585 1" material="mat_furniture"/>
     </body>
-    <body name="obj43_sink" pos="5.828 12.92 0" quat="0 0 0 1">
-      <geom name="obj43_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.341 0.386 0.444 1" material="mat_furniture"/>
-      <geom name="obj43_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.568 0.644 0.74 1" material="mat_furniture"/>
-      <geom name="obj43_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.82 0.851 0.793 1" material="mat_furniture"/>
-      <geom name="obj43_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.602 0.683 0.784 1" material="mat_furniture"/>
-      <geom name="obj43_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.568 0.56 0.556 1" material="mat_furniture"/>
-      <geom name="obj43_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.602 0.683 0.784 1" material="mat_furniture"/>
-      <geom name="obj43_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.568 0.56 0.556 1" material="mat_furniture"/>
-      <geom name="obj43_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.605 0.598 0.578 1" material="mat_furniture"/>
-      <geom name="obj43_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.756 0.748 0.722 1" material="mat_furniture"/>
-      <geom name="obj43_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.756 0.748 0.722 1" material="mat_furniture"/>
+    <body name="obj43_sink" pos="5.837 12.92 0" quat="0 0 0 1">
+      <geom name="obj43_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.362 0.419 0.409 1" material="mat_furniture"/>
+      <geom name="obj43_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.603 0.699 0.681 1" material="mat_furniture"/>
+      <geom name="obj43_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.224 0.288 0.288 1" material="mat_furniture"/>
+      <geom name="obj43_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.639 0.741 0.722 1" material="mat_furniture"/>
+      <geom name="obj43_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.204 0.154 0.192 1" material="mat_furniture"/>
+      <geom name="obj43_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.639 0.741 0.722 1" material="mat_furniture"/>
+      <geom name="obj43_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.204 0.154 0.192 1" material="mat_furniture"/>
+      <geom name="obj43_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.451 0.475 0.49 1" material="mat_furniture"/>
+      <geom name="obj43_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.564 0.594 0.612 1" material="mat_furniture"/>
+      <geom name="obj43_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.564 0.594 0.612 1" material="mat_furniture"/>
     </body>
-    <body name="obj44_table" pos="7.674 11.535 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj44_table_top" size="0.447 0.3645 0.0165" pos="0 0 0.7465" type="box" group="1" rgba="0.594 0.424 0.298 1" material="mat_furniture"/>
-      <geom name="obj44_table_leg0" size="0.025 0.365" pos="-0.392 -0.3095 0.365" type="cylinder" group="1" rgba="0.505 0.36 0.253 1" material="mat_furniture"/>
-      <geom name="obj44_table_leg1" size="0.025 0.365" pos="0.392 -0.3095 0.365" type="cylinder" group="1" rgba="0.505 0.36 0.253 1" material="mat_furniture"/>
-      <geom name="obj44_table_leg2" size="0.025 0.365" pos="0.392 0.3095 0.365" type="cylinder" group="1" rgba="0.505 0.36 0.253 1" material="mat_furniture"/>
-      <geom name="obj44_table_leg3" size="0.025 0.365" pos="-0.392 0.3095 0.365" type="cylinder" group="1" rgba="0.505 0.36 0.253 1" material="mat_furniture"/>
+    <body name="obj44_table" pos="6.404 11.953 0">
+      <geom name="obj44_table_top" size="0.4905 0.3685 0.0165" pos="0 0 0.7505" type="box" group="1" rgba="0.823 0.698 0.561 1" material="mat_furniture"/>
+      <geom name="obj44_table_leg0" size="0.025 0.025 0.367" pos="-0.4355 -0.3135 0.367" type="box" group="1" rgba="0.7 0.593 0.477 1" material="mat_furniture"/>
+      <geom name="obj44_table_leg1" size="0.025 0.025 0.367" pos="0.4355 -0.3135 0.367" type="box" group="1" rgba="0.7 0.593 0.477 1" material="mat_furniture"/>
+      <geom name="obj44_table_leg2" size="0.025 0.025 0.367" pos="0.4355 0.3135 0.367" type="box" group="1" rgba="0.7 0.593 0.477 1" material="mat_furniture"/>
+      <geom name="obj44_table_leg3" size="0.025 0.025 0.367" pos="-0.4355 0.3135 0.367" type="box" group="1" rgba="0.7 0.593 0.477 1" material="mat_furniture"/>
     </body>
-    <body name="obj45_chair" pos="6.96 11.446 0" quat="-0.707107 0 0 0.707107">
-      <geom name="obj45_chair_seat" size="0.24 0.2345 0.025" pos="0 0 0.413" type="box" group="1" rgba="0.617 0.245 0.19 1" material="mat_furniture"/>
-      <geom name="obj45_chair_leg0" size="0.02 0.02 0.194" pos="-0.22 -0.2145 0.194" type="box" group="1" rgba="0.692 0.538 0.359 1" material="mat_furniture"/>
-      <geom name="obj45_chair_leg1" size="0.02 0.02 0.194" pos="0.22 -0.2145 0.194" type="box" group="1" rgba="0.692 0.538 0.359 1" material="mat_furniture"/>
-      <geom name="obj45_chair_leg2" size="0.02 0.02 0.194" pos="0.22 0.2145 0.194" type="box" group="1" rgba="0.692 0.538 0.359 1" material="mat_furniture"/>
-      <geom name="obj45_chair_leg3" size="0.02 0.02 0.194" pos="-0.22 0.2145 0.194" type="box" group="1" rgba="0.692 0.538 0.359 1" material="mat_furniture"/>
-      <geom name="obj45_chair_back" size="0.24 0.02 0.205" pos="0 -0.2145 0.643" type="box" group="1" rgba="0.692 0.538 0.359 1" material="mat_furniture"/>
+    <body name="obj45_chair" pos="7.248 11.972 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj45_chair_seat" size="0.219 0.247 0.025" pos="0 0 0.43" type="box" group="1" rgba="0.695 0.587 0.398 1" material="mat_furniture"/>
+      <geom name="obj45_chair_leg0" size="0.02 0.2025" pos="-0.199 -0.227 0.2025" type="cylinder" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_leg1" size="0.02 0.2025" pos="0.199 -0.227 0.2025" type="cylinder" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_leg2" size="0.02 0.2025" pos="0.199 0.227 0.2025" type="cylinder" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_leg3" size="0.02 0.2025" pos="-0.199 0.227 0.2025" type="cylinder" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_backpost0" size="0.02 0.02 0.2345" pos="-0.199 -0.227 0.6895" type="box" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_backpost1" size="0.02 0.02 0.2345" pos="0.199 -0.227 0.6895" type="box" group="1" rgba="0.609 0.423 0.261 1" material="mat_furniture"/>
+      <geom name="obj45_chair_back" size="0.219 0.0175 0.08" pos="0 -0.2295 0.844" type="box" group="1" rgba="0.695 0.587 0.398 1" material="mat_furniture"/>
     </body>
-    <body name="obj46_plant" pos="5.115 10.345 0">
-      <geom name="obj46_plant_pot" size="0.148 0.171" pos="0 0 0.171" type="cylinder" group="1" rgba="0.899 0.907 0.898 1" material="mat_furniture"/>
-      <geom name="obj46_plant_soil" size="0.1332 0.01" pos="0 0 0.342" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj46_plant_stem" size="0.02 0.2715" pos="0 0 0.6135" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj46_plant_leaves0" size="0.215 0.215 0.28" pos="0 0 0.885" type="ellipsoid" group="1" rgba="0.202 0.527 0.232 1" material="mat_furniture"/>
+    <body name="obj46_chair" pos="6.504 11.242 0">
+      <geom name="obj46_chair_seat" size="0.2245 0.251 0.025" pos="0 0 0.406" type="box" group="1" rgba="0.775 0.606 0.453 1" material="mat_furniture"/>
+      <geom name="obj46_chair_leg0" size="0.02 0.02 0.1905" pos="-0.2045 -0.231 0.1905" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_leg1" size="0.02 0.02 0.1905" pos="0.2045 -0.231 0.1905" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_leg2" size="0.02 0.02 0.1905" pos="0.2045 0.231 0.1905" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_leg3" size="0.02 0.02 0.1905" pos="-0.2045 0.231 0.1905" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_backpost0" size="0.02 0.02 0.195" pos="-0.2045 -0.231 0.626" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_backpost1" size="0.02 0.02 0.195" pos="0.2045 -0.231 0.626" type="box" group="1" rgba="0.705 0.551 0.412 1" material="mat_furniture"/>
+      <geom name="obj46_chair_back" size="0.2245 0.0175 0.08" pos="0 -0.2335 0.741" type="box" group="1" rgba="0.775 0.606 0.453 1" material="mat_furniture"/>
+    </body>
+    <body name="obj47_plant" pos="5.117 13.013 0" quat="0 0 0 1">
+      <geom name="obj47_plant_pot" size="0.17 0.199" pos="0 0 0.199" type="cylinder" group="1" rgba="0.884 0.907 0.872 1" material="mat_furniture"/>
+      <geom name="obj47_plant_soil" size="0.153 0.01" pos="0 0 0.398" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
+      <geom name="obj47_plant_stem" size="0.02 0.4315" pos="0 0 0.8295" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
+      <geom name="obj47_plant_leaves0" size="0.217 0.217 0.282" pos="0 0 1.261" type="ellipsoid" group="1" rgba="0.18 0.403 0.171 1" material="mat_furniture"/>
+      <geom name="obj47_plant_leaves1" size="0.21 0.21 0.273" pos="0 0 1.011" type="ellipsoid" group="1" rgba="0.162 0.363 0.154 1" material="mat_furniture"/>
+      <geom name="obj47_plant_leaves2" size="0.196 0.196 0.255" pos="0 0 0.761" type="ellipsoid" group="1" rgba="0.144 0.322 0.137 1" material="mat_furniture"/>
     </body>
   </worldbody>
 </mujoco>

@@ -434,13 +434,54 @@
       <geom name="obj35_counter_door2" size="0.29 0.01 0.38" pos="0.6 0.3 0.49" type="box" group="1" rgba="0.28 0.276 0.296 1" material="mat_furniture"/>
       <geom name="obj35_counter_handle2" size="0.01 0.01 0.05" pos="0.84 0.32 0.76" type="box" group="1" rgba="0.528 0.575 0.565 1" material="mat_furniture"/>
     </body>
-    <body name="obj36_cabinet" pos="7.135 11.092 0" quat="0 0 0 1">
-      <geom name="obj36_cabinet_plinth" size="0.46 0.188 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.508 0.431 0.347 1" material="mat_furniture"/>
-      <geom name="obj36_cabinet_body" size="0.49 0.198 0.5105" pos="0 -0.01 0.5705" type="box" group="1" rgba="0.846 0.718 0.578 1" material="mat_furniture"/>
-      <geom name="obj36_cabinet_door0" size="0.235 0.01 0.4855" pos="-0.245 0.198 0.5555" type="box" group="1" rgba="0.897 0.761 0.613 1" material="mat_furniture"/>
-      <geom name="obj36_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.06 0.218 0.931" type="box" group="1" rgba="0.162 0.143 0.16 1" material="mat_furniture"/>
-      <geom name="obj36_cabinet_door1" size="0.235 0.01 0.4855" pos="0.245 0.198 0.5555" type="box" group="1" rgba="0.897 0.761 0.613 1" material="mat_furniture"/>
-      <geom name="obj36_cabinet_handle1" size="0.01 0.01 0.05" pos="0.06 0.218 0.931" type="box" group="1" rgba="0.162 0.143 0.16 1" material="mat_furniture"/>
+    <body name="obj36_stove" pos="8.136 8.59 0">
+      <geom name="obj36_stove_body" size="0.375 0.31 0.44" pos="0 0 0.44" type="box" group="1" rgba="0.182 0.189 0.211 1" material="mat_furniture"/>
+      <geom name="obj36_stove_hob" size="0.375 0.31 0.01" pos="0 0 0.89" type="box" group="1" rgba="0.06 0.06 0.07 1" material="mat_furniture"/>
+      <geom name="obj36_stove_window" size="0.295 0.005 0.2" pos="0 0.315 0.4" type="box" group="1" rgba="0.12 0.12 0.14 1" material="mat_furniture"/>
+      <geom name="obj36_stove_knobs" size="0.325 0.0125 0.035" pos="0 0.3225 0.785" type="box" group="1" rgba="0.146 0.151 0.169 1" material="mat_furniture"/>
+      <geom name="obj36_stove_burner0" size="0.06 0.006" pos="-0.1875 -0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj36_stove_burner1" size="0.08 0.006" pos="0.1875 -0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj36_stove_burner2" size="0.06 0.006" pos="0.1875 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj36_stove_burner3" size="0.08 0.006" pos="-0.1875 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj36_stove_hood" size="0.375 0.225 0.06" pos="0 -0.085 1.56" type="box" group="1" rgba="0.69 0.695 0.766 1" material="mat_furniture"/>
+      <geom name="obj36_stove_chimney" size="0.13 0.125 0.44" pos="0 -0.185 2.06" type="box" group="1" rgba="0.69 0.695 0.766 1" material="mat_furniture"/>
+    </body>
+    <body name="obj37_sink" pos="7.102 10.99 0" quat="0 0 0 1">
+      <geom name="obj37_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.488 0.506 0.524 1" material="mat_furniture"/>
+      <geom name="obj37_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.813 0.843 0.874 1" material="mat_furniture"/>
+      <geom name="obj37_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.257 0.234 0.308 1" material="mat_furniture"/>
+      <geom name="obj37_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.862 0.894 0.926 1" material="mat_furniture"/>
+      <geom name="obj37_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.696 0.714 0.732 1" material="mat_furniture"/>
+      <geom name="obj37_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.862 0.894 0.926 1" material="mat_furniture"/>
+      <geom name="obj37_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.696 0.714 0.732 1" material="mat_furniture"/>
+      <geom name="obj37_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.421 0.44 0.482 1" material="mat_furniture"/>
+      <geom name="obj37_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.526 0.55 0.602 1" material="mat_furniture"/>
+      <geom name="obj37_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.526 0.55 0.602 1" material="mat_furniture"/>
+    </body>
+    <body name="obj38_table" pos="7.785 10.203 0">
+      <geom name="obj38_table_top" size="0.4505 0.3375 0.022" pos="0 0 0.734" type="box" group="1" rgba="0.511 0.411 0.242 1" material="mat_furniture"/>
+      <geom name="obj38_table_leg0" size="0.025 0.356" pos="-0.3955 -0.2825 0.356" type="cylinder" group="1" rgba="0.434 0.349 0.206 1" material="mat_furniture"/>
+      <geom name="obj38_table_leg1" size="0.025 0.356" pos="0.3955 -0.2825 0.356" type="cylinder" group="1" rgba="0.434 0.349 0.206 1" material="mat_furniture"/>
+      <geom name="obj38_table_leg2" size="0.025 0.356" pos="0.3955 0.2825 0.356" type="cylinder" group="1" rgba="0.434 0.349 0.206 1" material="mat_furniture"/>
+      <geom name="obj38_table_leg3" size="0.025 0.356" pos="-0.3955 0.2825 0.356" type="cylinder" group="1" rgba="0.434 0.349 0.206 1" material="mat_furniture"/>
+    </body>
+    <body name="obj39_chair" pos="7.054 10.198 0" quat="-0.707107 0 0 0.707107">
+      <geom name="obj39_chair_seat" size="0.2265 0.2205 0.025" pos="0 0 0.414" type="box" group="1" rgba="0.183 0.446 0.426 1" material="mat_furniture"/>
+      <geom name="obj39_chair_leg0" size="0.02 0.02 0.1945" pos="-0.2065 -0.2005 0.1945" type="box" group="1" rgba="0.298 0.202 0.089 1" material="mat_furniture"/>
+      <geom name="obj39_chair_leg1" size="0.02 0.02 0.1945" pos="0.2065 -0.2005 0.1945" type="box" group="1" rgba="0.298 0.202 0.089 1" material="mat_furniture"/>
+      <geom name="obj39_chair_leg2" size="0.02 0.02 0.1945" pos="0.2065 0.2005 0.1945" type="box" group="1" rgba="0.298 0.202 0.089 1" material="mat_furniture"/>
+      <geom name="obj39_chair_leg3" size="0.02 0.02 0.1945" pos="-0.2065 0.2005 0.1945" type="box" group="1" rgba="0.298 0.202 0.089 1" material="mat_furniture"/>
+      <geom name="obj39_chair_back" size="0.2265 0.02 0.223" pos="0 -0.2005 0.662" type="box" group="1" rgba="0.298 0.202 0.089 1" material="mat_furniture"/>
+    </body>
+    <body name="obj40_chair" pos="7.932 10.817 0" quat="0 0 0 1">
+      <geom name="obj40_chair_seat" size="0.231 0.2245 0.025" pos="0 0 0.42" type="box" group="1" rgba="0.761 0.647 0.448 1" material="mat_furniture"/>
+      <geom name="obj40_chair_leg0" size="0.02 0.02 0.1975" pos="-0.211 -0.2045 0.1975" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_leg1" size="0.02 0.02 0.1975" pos="0.211 -0.2045 0.1975" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_leg2" size="0.02 0.02 0.1975" pos="0.211 0.2045 0.1975" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_leg3" size="0.02 0.02 0.1975" pos="-0.211 0.2045 0.1975" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_backpost0" size="0.02 0.02 0.2095" pos="-0.211 -0.2045 0.6545" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_backpost1" size="0.02 0.02 0.2095" pos="0.211 -0.2045 0.6545" type="box" group="1" rgba="0.692 0.588 0.407 1" material="mat_furniture"/>
+      <geom name="obj40_chair_back" size="0.231 0.0175 0.08" pos="0 -0.207 0.784" type="box" group="1" rgba="0.761 0.647 0.448 1" material="mat_furniture"/>
     </body>
   </worldbody>
 </mujoco>

@@ -286,48 +286,40 @@
       <geom name="obj20_stove_burner2" size="0.06 0.006" pos="0.1875 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
       <geom name="obj20_stove_burner3" size="0.08 0.006" pos="-0.1875 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
     </body>
-    <body name="obj21_sink" pos="7.98 5.166 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj21_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.151 0.146 0.199 1" material="mat_furniture"/>
-      <geom name="obj21_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.251 0.243 0.332 1" material="mat_furniture"/>
-      <geom name="obj21_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.287 0.254 0.291 1" material="mat_furniture"/>
-      <geom name="obj21_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.266 0.258 0.352 1" material="mat_furniture"/>
-      <geom name="obj21_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.548 0.538 0.602 1" material="mat_furniture"/>
-      <geom name="obj21_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.266 0.258 0.352 1" material="mat_furniture"/>
-      <geom name="obj21_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.548 0.538 0.602 1" material="mat_furniture"/>
-      <geom name="obj21_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.424 0.468 0.487 1" material="mat_furniture"/>
-      <geom name="obj21_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.53 0.585 0.609 1" material="mat_furniture"/>
-      <geom name="obj21_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.53 0.585 0.609 1" material="mat_furniture"/>
+    <body name="obj21_sink" pos="7.98 5.158 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj21_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.218 0.295 0.207 1" material="mat_furniture"/>
+      <geom name="obj21_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.364 0.491 0.345 1" material="mat_furniture"/>
+      <geom name="obj21_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.218 0.225 0.302 1" material="mat_furniture"/>
+      <geom name="obj21_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.386 0.52 0.366 1" material="mat_furniture"/>
+      <geom name="obj21_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.178 0.182 0.175 1" material="mat_furniture"/>
+      <geom name="obj21_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.386 0.52 0.366 1" material="mat_furniture"/>
+      <geom name="obj21_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.178 0.182 0.175 1" material="mat_furniture"/>
+      <geom name="obj21_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.585 0.578 0.61 1" material="mat_furniture"/>
+      <geom name="obj21_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.731 0.723 0.763 1" material="mat_furniture"/>
+      <geom name="obj21_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.731 0.723 0.763 1" material="mat_furniture"/>
     </body>
-    <body name="obj22_table" pos="6.773 6.132 0">
-      <geom name="obj22_table_top" size="0.447 0.366 0.019" pos="0 0 0.741" type="box" group="1" rgba="0.541 0.386 0.254 1" material="mat_furniture"/>
-      <geom name="obj22_table_leg0" size="0.025 0.025 0.361" pos="-0.392 -0.311 0.361" type="box" group="1" rgba="0.46 0.328 0.216 1" material="mat_furniture"/>
-      <geom name="obj22_table_leg1" size="0.025 0.025 0.361" pos="0.392 -0.311 0.361" type="box" group="1" rgba="0.46 0.328 0.216 1" material="mat_furniture"/>
-      <geom name="obj22_table_leg2" size="0.025 0.025 0.361" pos="0.392 0.311 0.361" type="box" group="1" rgba="0.46 0.328 0.216 1" material="mat_furniture"/>
-      <geom name="obj22_table_leg3" size="0.025 0.025 0.361" pos="-0.392 0.311 0.361" type="box" group="1" rgba="0.46 0.328 0.216 1" material="mat_furniture"/>
+    <body name="obj22_table" pos="6.054 5.044 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj22_table_top" size="0.434 0.3105 0.022" pos="0 0 0.743" type="box" group="1" rgba="0.809 0.734 0.559 1" material="mat_furniture"/>
+      <geom name="obj22_table_leg0" size="0.025 0.3605" pos="-0.379 -0.2555 0.3605" type="cylinder" group="1" rgba="0.688 0.624 0.475 1" material="mat_furniture"/>
+      <geom name="obj22_table_leg1" size="0.025 0.3605" pos="0.379 -0.2555 0.3605" type="cylinder" group="1" rgba="0.688 0.624 0.475 1" material="mat_furniture"/>
+      <geom name="obj22_table_leg2" size="0.025 0.3605" pos="0.379 0.2555 0.3605" type="cylinder" group="1" rgba="0.688 0.624 0.475 1" material="mat_furniture"/>
+      <geom name="obj22_table_leg3" size="0.025 0.3605" pos="-0.379 0.2555 0.3605" type="cylinder" group="1" rgba="0.688 0.624 0.475 1" material="mat_furniture"/>
     </body>
-    <body name="obj23_chair" pos="6.633 6.849 0" quat="0 0 0 1">
-      <geom name="obj23_chair_seat" size="0.2385 0.2345 0.025" pos="0 0 0.441" type="box" group="1" rgba="0.933 0.773 0.609 1" material="mat_furniture"/>
-      <geom name="obj23_chair_leg0" size="0.02 0.02 0.208" pos="-0.2185 -0.2145 0.208" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_leg1" size="0.02 0.02 0.208" pos="0.2185 -0.2145 0.208" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_leg2" size="0.02 0.02 0.208" pos="0.2185 0.2145 0.208" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_leg3" size="0.02 0.02 0.208" pos="-0.2185 0.2145 0.208" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_backpost0" size="0.02 0.02 0.2185" pos="-0.2185 -0.2145 0.6845" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_backpost1" size="0.02 0.02 0.2185" pos="0.2185 -0.2145 0.6845" type="box" group="1" rgba="0.848 0.703 0.554 1" material="mat_furniture"/>
-      <geom name="obj23_chair_back" size="0.2385 0.0175 0.08" pos="0 -0.217 0.823" type="box" group="1" rgba="0.933 0.773 0.609 1" material="mat_furniture"/>
+    <body name="obj23_chair" pos="6.665 5.129 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj23_chair_seat" size="0.243 0.242 0.025" pos="0 0 0.439" type="box" group="1" rgba="0.293 0.238 0.135 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg0" size="0.02 0.02 0.207" pos="-0.223 -0.222 0.207" type="box" group="1" rgba="0.266 0.216 0.123 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg1" size="0.02 0.02 0.207" pos="0.223 -0.222 0.207" type="box" group="1" rgba="0.266 0.216 0.123 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg2" size="0.02 0.02 0.207" pos="0.223 0.222 0.207" type="box" group="1" rgba="0.266 0.216 0.123 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg3" size="0.02 0.02 0.207" pos="-0.223 0.222 0.207" type="box" group="1" rgba="0.266 0.216 0.123 1" material="mat_furniture"/>
+      <geom name="obj23_chair_back" size="0.243 0.02 0.2325" pos="0 -0.222 0.6965" type="box" group="1" rgba="0.266 0.216 0.123 1" material="mat_furniture"/>
     </body>
-    <body name="obj24_chair" pos="6.608 5.453 0">
-      <geom name="obj24_chair_seat" size="0.228 0.255 0.025" pos="0 0 0.437" type="box" group="1" rgba="0.296 0.169 0.122 1" material="mat_furniture"/>
-      <geom name="obj24_chair_leg0" size="0.02 0.02 0.206" pos="-0.208 -0.235 0.206" type="box" group="1" rgba="0.269 0.154 0.111 1" material="mat_furniture"/>
-      <geom name="obj24_chair_leg1" size="0.02 0.02 0.206" pos="0.208 -0.235 0.206" type="box" group="1" rgba="0.269 0.154 0.111 1" material="mat_furniture"/>
-      <geom name="obj24_chair_leg2" size="0.02 0.02 0.206" pos="0.208 0.235 0.206" type="box" group="1" rgba="0.269 0.154 0.111 1" material="mat_furniture"/>
-      <geom name="obj24_chair_leg3" size="0.02 0.02 0.206" pos="-0.208 0.235 0.206" type="box" group="1" rgba="0.269 0.154 0.111 1" material="mat_furniture"/>
-      <geom name="obj24_chair_back" size="0.228 0.02 0.2115" pos="0 -0.235 0.6735" type="box" group="1" rgba="0.269 0.154 0.111 1" material="mat_furniture"/>
-    </body>
-    <body name="obj25_plant" pos="5.513 7.807 0" quat="0 0 0 1">
-      <geom name="obj25_plant_pot" size="0.154 0.1715" pos="0 0 0.1715" type="cylinder" group="1" rgba="0.58 0.409 0.316 1" material="mat_furniture"/>
-      <geom name="obj25_plant_soil" size="0.1386 0.01" pos="0 0 0.343" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj25_plant_stem" size="0.02 0.392" pos="0 0 0.735" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj25_plant_leaves0" size="0.253 0.253 0.329" pos="0 0 1.127" type="ellipsoid" group="1" rgba="0.265 0.562 0.258 1" material="mat_furniture"/>
+    <body name="obj24_cabinet" pos="5.901 7.857 0" quat="0 0 0 1">
+      <geom name="obj24_cabinet_plinth" size="0.5225 0.183 0.03" pos="0 -0.02 0.03" type="box" group="1" rgba="0.375 0.266 0.166 1" material="mat_furniture"/>
+      <geom name="obj24_cabinet_body" size="0.5525 0.193 0.493" pos="0 -0.01 0.553" type="box" group="1" rgba="0.625 0.444 0.277 1" material="mat_furniture"/>
+      <geom name="obj24_cabinet_door0" size="0.2662 0.01 0.468" pos="-0.2762 0.193 0.538" type="box" group="1" rgba="0.663 0.471 0.294 1" material="mat_furniture"/>
+      <geom name="obj24_cabinet_handle0" size="0.01 0.01 0.05" pos="-0.06 0.213 0.896" type="box" group="1" rgba="0.572 0.581 0.575 1" material="mat_furniture"/>
+      <geom name="obj24_cabinet_door1" size="0.2662 0.01 0.468" pos="0.2762 0.193 0.538" type="box" group="1" rgba="0.663 0.471 0.294 1" material="mat_furniture"/>
+      <geom name="obj24_cabinet_handle1" size="0.01 0.01 0.05" pos="0.06 0.213 0.896" type="box" group="1" rgba="0.572 0.581 0.575 1" material="mat_furniture"/>
     </body>
   </worldbody>
 </mujoco>

@@ -350,48 +350,52 @@
       <geom name="obj18_counter_upper" size="0.6 0.165 0.3465" pos="0 -0.145 1.8535" type="box" group="1" rgba="0.211 0.266 0.283 1" material="mat_furniture"/>
       <geom name="obj18_counter_upperfront" size="0.59 0.01 0.3365" pos="0 0.03 1.8535" type="box" group="1" rgba="0.228 0.287 0.306 1" material="mat_furniture"/>
     </body>
-    <body name="obj19_table" pos="1.554 6.858 0" quat="0.707107 0 0 0.707107">
-      <geom name="obj19_table_top" size="0.473 0.3065 0.018" pos="0 0 0.751" type="box" group="1" rgba="0.587 0.437 0.331 1" material="mat_furniture"/>
-      <geom name="obj19_table_leg0" size="0.025 0.3665" pos="-0.418 -0.2515 0.3665" type="cylinder" group="1" rgba="0.499 0.371 0.281 1" material="mat_furniture"/>
-      <geom name="obj19_table_leg1" size="0.025 0.3665" pos="0.418 -0.2515 0.3665" type="cylinder" group="1" rgba="0.499 0.371 0.281 1" material="mat_furniture"/>
-      <geom name="obj19_table_leg2" size="0.025 0.3665" pos="0.418 0.2515 0.3665" type="cylinder" group="1" rgba="0.499 0.371 0.281 1" material="mat_furniture"/>
-      <geom name="obj19_table_leg3" size="0.025 0.3665" pos="-0.418 0.2515 0.3665" type="cylinder" group="1" rgba="0.499 0.371 0.281 1" material="mat_furniture"/>
+    <body name="obj19_stove" pos="2.45 6.028 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj19_stove_body" size="0.3 0.31 0.44" pos="0 0 0.44" type="box" group="1" rgba="0.209 0.181 0.229 1" material="mat_furniture"/>
+      <geom name="obj19_stove_hob" size="0.3 0.31 0.01" pos="0 0 0.89" type="box" group="1" rgba="0.06 0.06 0.07 1" material="mat_furniture"/>
+      <geom name="obj19_stove_window" size="0.22 0.005 0.2" pos="0 0.315 0.4" type="box" group="1" rgba="0.12 0.12 0.14 1" material="mat_furniture"/>
+      <geom name="obj19_stove_knobs" size="0.25 0.0125 0.035" pos="0 0.3225 0.785" type="box" group="1" rgba="0.167 0.145 0.183 1" material="mat_furniture"/>
+      <geom name="obj19_stove_burner0" size="0.06 0.006" pos="-0.15 -0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj19_stove_burner1" size="0.08 0.006" pos="0.15 -0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj19_stove_burner2" size="0.06 0.006" pos="0.15 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
+      <geom name="obj19_stove_burner3" size="0.08 0.006" pos="-0.15 0.14 0.905" type="cylinder" group="1" rgba="0.3 0.3 0.32 1" material="mat_furniture"/>
     </body>
-    <body name="obj20_chair" pos="1.549 6.092 0">
-      <geom name="obj20_chair_seat" size="0.2145 0.242 0.025" pos="0 0 0.442" type="box" group="1" rgba="0.578 0.234 0.203 1" material="mat_furniture"/>
-      <geom name="obj20_chair_leg0" size="0.02 0.02 0.2085" pos="-0.1945 -0.222 0.2085" type="box" group="1" rgba="0.459 0.287 0.115 1" material="mat_furniture"/>
-      <geom name="obj20_chair_leg1" size="0.02 0.02 0.2085" pos="0.1945 -0.222 0.2085" type="box" group="1" rgba="0.459 0.287 0.115 1" material="mat_furniture"/>
-      <geom name="obj20_chair_leg2" size="0.02 0.02 0.2085" pos="0.1945 0.222 0.2085" type="box" group="1" rgba="0.459 0.287 0.115 1" material="mat_furniture"/>
-      <geom name="obj20_chair_leg3" size="0.02 0.02 0.2085" pos="-0.1945 0.222 0.2085" type="box" group="1" rgba="0.459 0.287 0.115 1" material="mat_furniture"/>
-      <geom name="obj20_chair_back" size="0.2145 0.02 0.2285" pos="0 -0.222 0.6955" type="box" group="1" rgba="0.459 0.287 0.115 1" material="mat_furniture"/>
+    <body name="obj20_sink" pos="2.45 6.767 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj20_sink_plinth" size="0.37 0.29 0.05" pos="0 -0.02 0.05" type="box" group="1" rgba="0.154 0.161 0.171 1" material="mat_furniture"/>
+      <geom name="obj20_sink_body" size="0.4 0.3 0.39" pos="0 -0.01 0.49" type="box" group="1" rgba="0.256 0.269 0.285 1" material="mat_furniture"/>
+      <geom name="obj20_sink_top" size="0.4 0.315 0.015" pos="0 0.005 0.895" type="box" group="1" rgba="0.921 0.871 0.881 1" material="mat_furniture"/>
+      <geom name="obj20_sink_door0" size="0.19 0.01 0.38" pos="-0.2 0.3 0.49" type="box" group="1" rgba="0.271 0.285 0.302 1" material="mat_furniture"/>
+      <geom name="obj20_sink_handle0" size="0.01 0.01 0.05" pos="-0.06 0.32 0.76" type="box" group="1" rgba="0.551 0.598 0.581 1" material="mat_furniture"/>
+      <geom name="obj20_sink_door1" size="0.19 0.01 0.38" pos="0.2 0.3 0.49" type="box" group="1" rgba="0.271 0.285 0.302 1" material="mat_furniture"/>
+      <geom name="obj20_sink_handle1" size="0.01 0.01 0.05" pos="0.06 0.32 0.76" type="box" group="1" rgba="0.551 0.598 0.581 1" material="mat_furniture"/>
+      <geom name="obj20_sink_basin" size="0.28 0.2 0.036" pos="0 0 0.876" type="box" group="1" rgba="0.566 0.591 0.582 1" material="mat_furniture"/>
+      <geom name="obj20_sink_faucet" size="0.015 0.09" pos="0 -0.26 1" type="cylinder" group="1" rgba="0.707 0.739 0.727 1" material="mat_furniture"/>
+      <geom name="obj20_sink_spout" size="0.012 0.07" pos="0 -0.19 1.08" quat="0.707107 0.707107 0 0" type="cylinder" group="1" rgba="0.707 0.739 0.727 1" material="mat_furniture"/>
     </body>
-    <body name="obj21_chair" pos="0.958 6.88 0" quat="-0.707107 0 0 0.707107">
-      <geom name="obj21_chair_seat" size="0.247 0.2265 0.025" pos="0 0 0.416" type="box" group="1" rgba="0.358 0.229 0.112 1" material="mat_furniture"/>
-      <geom name="obj21_chair_leg0" size="0.02 0.02 0.1955" pos="-0.227 -0.2065 0.1955" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_leg1" size="0.02 0.02 0.1955" pos="0.227 -0.2065 0.1955" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_leg2" size="0.02 0.02 0.1955" pos="0.227 0.2065 0.1955" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_leg3" size="0.02 0.02 0.1955" pos="-0.227 0.2065 0.1955" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_backpost0" size="0.02 0.02 0.211" pos="-0.227 -0.2065 0.652" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_backpost1" size="0.02 0.02 0.211" pos="0.227 -0.2065 0.652" type="box" group="1" rgba="0.325 0.208 0.102 1" material="mat_furniture"/>
-      <geom name="obj21_chair_back" size="0.247 0.0175 0.08" pos="0 -0.209 0.783" type="box" group="1" rgba="0.358 0.229 0.112 1" material="mat_furniture"/>
+    <body name="obj21_table" pos="1.693 6.825 0" quat="0.707107 0 0 0.707107">
+      <geom name="obj21_table_top" size="0.409 0.35 0.019" pos="0 0 0.749" type="box" group="1" rgba="0.305 0.181 0.119 1" material="mat_furniture"/>
+      <geom name="obj21_table_leg0" size="0.025 0.365" pos="-0.354 -0.295 0.365" type="cylinder" group="1" rgba="0.259 0.154 0.101 1" material="mat_furniture"/>
+      <geom name="obj21_table_leg1" size="0.025 0.365" pos="0.354 -0.295 0.365" type="cylinder" group="1" rgba="0.259 0.154 0.101 1" material="mat_furniture"/>
+      <geom name="obj21_table_leg2" size="0.025 0.365" pos="0.354 0.295 0.365" type="cylinder" group="1" rgba="0.259 0.154 0.101 1" material="mat_furniture"/>
+      <geom name="obj21_table_leg3" size="0.025 0.365" pos="-0.354 0.295 0.365" type="cylinder" group="1" rgba="0.259 0.154 0.101 1" material="mat_furniture"/>
     </body>
-    <body name="obj22_chair" pos="1.581 7.657 0" quat="0 0 0 1">
-      <geom name="obj22_chair_seat" size="0.2255 0.25 0.025" pos="0 0 0.41" type="box" group="1" rgba="0.499 0.307 0.147 1" material="mat_furniture"/>
-      <geom name="obj22_chair_leg0" size="0.02 0.02 0.1925" pos="-0.2055 -0.23 0.1925" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_leg1" size="0.02 0.02 0.1925" pos="0.2055 -0.23 0.1925" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_leg2" size="0.02 0.02 0.1925" pos="0.2055 0.23 0.1925" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_leg3" size="0.02 0.02 0.1925" pos="-0.2055 0.23 0.1925" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_backpost0" size="0.02 0.02 0.211" pos="-0.2055 -0.23 0.646" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_backpost1" size="0.02 0.02 0.211" pos="0.2055 -0.23 0.646" type="box" group="1" rgba="0.454 0.279 0.134 1" material="mat_furniture"/>
-      <geom name="obj22_chair_back" size="0.2255 0.0175 0.08" pos="0 -0.2325 0.777" type="box" group="1" rgba="0.499 0.307 0.147 1" material="mat_furniture"/>
+    <body name="obj22_chair" pos="1.626 6.07 0">
+      <geom name="obj22_chair_seat" size="0.21 0.2295 0.025" pos="0 0 0.446" type="box" group="1" rgba="0.46 0.333 0.2 1" material="mat_furniture"/>
+      <geom name="obj22_chair_leg0" size="0.02 0.02 0.2105" pos="-0.19 -0.2095 0.2105" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_leg1" size="0.02 0.02 0.2105" pos="0.19 -0.2095 0.2105" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_leg2" size="0.02 0.02 0.2105" pos="0.19 0.2095 0.2105" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_leg3" size="0.02 0.02 0.2105" pos="-0.19 0.2095 0.2105" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_backpost0" size="0.02 0.02 0.216" pos="-0.19 -0.2095 0.687" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_backpost1" size="0.02 0.02 0.216" pos="0.19 -0.2095 0.687" type="box" group="1" rgba="0.418 0.303 0.182 1" material="mat_furniture"/>
+      <geom name="obj22_chair_back" size="0.21 0.0175 0.08" pos="0 -0.212 0.823" type="box" group="1" rgba="0.46 0.333 0.2 1" material="mat_furniture"/>
     </body>
-    <body name="obj23_plant" pos="2.549 9.069 0" quat="0 0 0 1">
-      <geom name="obj23_plant_pot" size="0.151 0.1685" pos="0 0 0.1685" type="cylinder" group="1" rgba="0.576 0.427 0.295 1" material="mat_furniture"/>
-      <geom name="obj23_plant_soil" size="0.1359 0.01" pos="0 0 0.337" type="cylinder" group="1" rgba="0.25 0.17 0.1 1" material="mat_furniture"/>
-      <geom name="obj23_plant_stem" size="0.02 0.376" pos="0 0 0.713" type="cylinder" group="1" rgba="0.35 0.25 0.15 1" material="mat_furniture"/>
-      <geom name="obj23_plant_leaves0" size="0.16 0.16 0.208" pos="0 0 1.089" type="ellipsoid" group="1" rgba="0.168 0.33 0.168 1" material="mat_furniture"/>
-      <geom name="obj23_plant_leaves1" size="0.197 0.197 0.256" pos="0 0 0.839" type="ellipsoid" group="1" rgba="0.151 0.297 0.151 1" material="mat_furniture"/>
-      <geom name="obj23_plant_leaves2" size="0.211 0.211 0.274" pos="0 0 0.589" type="ellipsoid" group="1" rgba="0.134 0.264 0.134 1" material="mat_furniture"/>
+    <body name="obj23_chair" pos="1.637 7.605 0" quat="0 0 0 1">
+      <geom name="obj23_chair_seat" size="0.2205 0.2555 0.025" pos="0 0 0.407" type="box" group="1" rgba="0.349 0.167 0.164 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg0" size="0.02 0.191" pos="-0.2005 -0.2355 0.191" type="cylinder" group="1" rgba="0.317 0.152 0.149 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg1" size="0.02 0.191" pos="0.2005 -0.2355 0.191" type="cylinder" group="1" rgba="0.317 0.152 0.149 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg2" size="0.02 0.191" pos="0.2005 0.2355 0.191" type="cylinder" group="1" rgba="0.317 0.152 0.149 1" material="mat_furniture"/>
+      <geom name="obj23_chair_leg3" size="0.02 0.191" pos="-0.2005 0.2355 0.191" type="cylinder" group="1" rgba="0.317 0.152 0.149 1" material="mat_furniture"/>
+      <geom name="obj23_chair_back" size="0.2205 0.02 0.2225" pos="0 -0.2355 0.6545" type="box" group="1" rgba="0.317 0.152 0.149 1" material="mat_furniture"/>
     </body>
     <body name="obj24_sofa" pos="3.34 6.211 0" quat="-0.707107 0 0 0.707107">
       <geom name="obj24_sofa_base" size="0.8835 0.4395 0.141" pos="0 0 0.221" type="box" group="1" rgba="0.486 0.278 0.389 1" material="mat_furniture"/>
