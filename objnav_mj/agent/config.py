@@ -107,6 +107,9 @@ class AgentConfig(BaseModel):
     goal_confirm_frames: int = Field(2, ge=1)
     goal_require_vlm: bool = True
     goal_give_up_steps: int = Field(80, ge=1)
+    investigate_leads: bool = True
+    lead_radius_m: float = Field(1.6, gt=0)
+    lead_timeout_steps: int = Field(40, ge=1)
     # stuck detection and backup plan (paper Section 4)
     blocked_move_m: float = Field(0.05, ge=0)
     no_progress_steps: int = Field(20, ge=2)

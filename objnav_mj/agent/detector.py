@@ -74,7 +74,13 @@ class SemanticDetector:
         cfg = self.config
         s = cfg.stride
         sem = obs.semantic[s // 2 :: s, s // 2 :: s]
-        ids, counts = np.unique(sem, return_counts=True)
+        top = int(sem.max(initial=-1))
+        if 0 <= top < 1 << 16:  # small instance ids: a histogram is cheaper than a sort
+            hist = np.bincount((sem + 1).ravel(), minlength=top + 2)
+            ids = np.flatnonzero(hist) - 1
+            counts = hist[ids + 1]
+        else:
+            ids, counts = np.unique(sem, return_counts=True)
         depth_s = obs.depth[s // 2 :: s, s // 2 :: s]
         out: list[Detection] = []
         for inst, cnt in zip(ids.tolist(), counts.tolist(), strict=True):

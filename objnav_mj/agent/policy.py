@@ -91,6 +91,8 @@ class Agent:
         self.patrol_xy: tuple[float, float] | None = None
         # goal memory
         self.goal_xy: tuple[float, float] | None = None
+        self.lead_xy: tuple[float, float] | None = None
+        self.lead_until = 0
         self.goal_pts: np.ndarray | None = None
         self.goal_near = False
         self.goal_streak = 0
@@ -294,7 +296,8 @@ class Agent:
         if best is None:
             self.goal_missing += 1
             self.goal_streak = 0
-            if self.mode != "goal" and self.goal_missing >= 3:
+            lead_alive = self.lead_xy is not None and self.step < self.lead_until
+            if self.mode != "goal" and self.goal_missing >= 3 and not lead_alive:
                 self.goal_confirm = 0
                 self.goal_vlm_agree = False
             return
@@ -311,6 +314,11 @@ class Agent:
         else:
             self.goal_confirm = 1
             self.goal_streak = 1
+            if self.config.investigate_leads and self.mode != "goal":
+                # a first sighting: worth a closer look (misses fall with distance)
+                self.lead_xy = (float(np.median(pts[:, 0])), float(np.median(pts[:, 1])))
+                self.lead_until = self.step + self.config.lead_timeout_steps
+                self.force_replan = True
             self.goal_vlm_agree = False
             self.goal_votes_for, self.goal_votes_against = 1, 0
         if vlm_found:
@@ -372,6 +380,7 @@ class Agent:
         cfg = self.config
         if self.mode != "goal" and self._goal_triggered():
             self.mode = "goal"
+            self.lead_xy = None
             self.goal_steps = 0
             self.goal_near_miss = 0
             self.path = None
@@ -510,6 +519,10 @@ class Agent:
         )
         if reached:
             self.blacklist.append(self.waypoint)
+        if self.lead_xy is not None:
+            a = self._lead_action(gps, heading)
+            if a is not None:
+                return a
         if (
             self.path is None
             or self.force_replan
@@ -526,6 +539,50 @@ class Agent:
             return Action.STOP  # nothing left to explore
         action, _ = next_action(self.path, gps, heading, cfg)
         return action
+
+    def _lead_action(self, gps: np.ndarray, heading: float) -> Action | None:
+        """Go within `lead_radius_m` of an unconfirmed sighting of the target; None when the
+        lead is over (expired, reached without confirmation, or unreachable)."""
+        cfg = self.config
+        lead = self.lead_xy
+        if self.step >= self.lead_until or is_blacklisted(lead, self.goal_blacklist, 1.0):
+            self._drop_lead(blacklist=False)
+            return None
+        if math.dist(gps, lead) <= cfg.lead_radius_m and (
+            self.path is None or math.dist(self.path[-1], gps) < cfg.waypoint_reached_m
+        ):
+            if abs(bearing_error(lead, gps, heading)) > math.radians(cfg.turn_threshold_deg):
+                return turn_towards(lead, gps, heading)
+            self._drop_lead(blacklist=True)  # close, facing it, still not confirmed
+            return None
+        if self.path is None or self.force_replan or self.since_plan >= cfg.replan_every:
+            grid = self._plan(gps)
+            reach = np.isfinite(grid.dist)
+            rr, cc = np.nonzero(reach)
+            if rr.size == 0:
+                self._drop_lead(blacklist=True)
+                return None
+            x, y = grid.to_xy(rr, cc)
+            e = np.hypot(x - lead[0], y - lead[1])
+            ok = e <= cfg.lead_radius_m - 0.2
+            i = (
+                int(np.argmin(np.where(ok, grid.dist[rr, cc], np.inf)))
+                if ok.any()
+                else int(np.argmin(e))
+            )
+            self.path = grid.path_to((int(rr[i]), int(cc[i])))
+            self.waypoint = (float(x[i]), float(y[i]))
+            self.waypoint_value = None
+        action, _ = next_action(self.path, gps, heading, cfg)
+        return action
+
+    def _drop_lead(self, blacklist: bool) -> None:
+        if blacklist and self.lead_xy is not None:
+            self.goal_blacklist.append(self.lead_xy)
+        self.lead_xy = None
+        self.waypoint = None
+        self.path = None
+        self.force_replan = True
 
     def _goal_action(self, gps: np.ndarray, heading: float) -> Action | None:
         """Approach the candidate object; None hands control back to exploration.
