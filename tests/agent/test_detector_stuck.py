@@ -42,8 +42,13 @@ def test_noise_is_seeded_and_has_confusions_and_false_positives(world):
     world.pos = np.array([5.5, 5.0])
     obs = _obs(world, 0.7)
     cfg = DetectorConfig(
-        miss_base=0.0, miss_per_metre=0.0, miss_small_area=0.0, confusion_prob=1.0,
-        confusion={"bed": ["sofa"]}, false_positive_rate=1.0, false_positive_categories=["toilet"],
+        miss_base=0.0,
+        miss_per_metre=0.0,
+        miss_small_area=0.0,
+        confusion_prob=1.0,
+        confusion={"bed": ["sofa"]},
+        false_positive_rate=1.0,
+        false_positive_categories=["toilet"],
         confidence_threshold=0.0,
     )
     det = SemanticDetector(cfg)

@@ -63,7 +63,14 @@ def test_full_agent_uses_the_vlm_value_map(world):
     assert len(agent.exchanges) == len(recs)
     assert [r.vlm_exchange_id for r in recs] == list(range(len(recs)))
     snap = agent.map_snapshot()
-    assert set(snap) >= {"obstacle", "explored", "value", "confidence", "origin_xy", "cells_per_metre"}
+    assert set(snap) >= {
+        "obstacle",
+        "explored",
+        "value",
+        "confidence",
+        "origin_xy",
+        "cells_per_metre",
+    }
     assert snap["confidence"].max() > 0 and np.abs(snap["value"] - 0.5).max() > 0.05
     assert any(r.waypoint_value is not None for r in recs)
     st = agent.stats()
@@ -72,7 +79,9 @@ def test_full_agent_uses_the_vlm_value_map(world):
 
 
 def test_ablation_switches_reach_the_prompt(world):
-    cfg = AgentConfig(variant="full", use_action_history=False, use_map_image=False, prompt_level="none")
+    cfg = AgentConfig(
+        variant="full", use_action_history=False, use_map_image=False, prompt_level="none"
+    )
     agent = make_agent(cfg, make_backend(VLMConfig(backend="uniform")))
     _run(world, agent, "bed", 15)
     ex = agent.exchanges[-1]
@@ -87,7 +96,8 @@ def test_random_walk_avoids_walls_and_moves(small_intr):
     forwards = sum(a == Action.MOVE_FORWARD for a in actions)
     assert forwards > 30
     assert blocked <= 0.1 * forwards
-    assert math.dist(world.pos, (1.5, 2.0)) > 0.5 or len({tuple(r.gps) for r in agent.step_records}) > 20
+    # it goes places: many distinct positions, not a spin on the spot
+    assert len({tuple(np.round(r.gps, 2)) for r in agent.step_records}) > 20
 
 
 def test_exploration_reaches_the_second_room(small_intr):

@@ -30,7 +30,9 @@ def test_viewing_confidence_matches_eq1():
     assert viewing_confidence(1.0, FOV / 2, FOV, 0.1) == pytest.approx(0.0, abs=1e-12)
     assert viewing_confidence(1.0, FOV * 0.9, FOV, 0.1) == 0.0
     # symmetric in the angle, decreasing in distance
-    assert viewing_confidence(1.0, 0.2, FOV, 0.1) == pytest.approx(viewing_confidence(1.0, -0.2, FOV, 0.1))
+    assert viewing_confidence(1.0, 0.2, FOV, 0.1) == pytest.approx(
+        viewing_confidence(1.0, -0.2, FOV, 0.1)
+    )
     assert viewing_confidence(1.0, 0.0, FOV, 0.4) > viewing_confidence(2.0, 0.0, FOV, 0.4)
 
 
@@ -46,7 +48,13 @@ def test_fuse_matches_eq2():
     v, c = fuse(0.0, 0.0, 1.0, 1.0, eps=1.0)
     assert v == pytest.approx(0.5) and c == pytest.approx(0.5)
     # elementwise; equal confidences average the values
-    v, c = fuse(np.array([0.0, 1.0]), np.array([0.5, 0.5]), np.array([1.0, 1.0]), np.array([0.5, 0.5]), eps=0.0)
+    v, c = fuse(
+        np.array([0.0, 1.0]),
+        np.array([0.5, 0.5]),
+        np.array([1.0, 1.0]),
+        np.array([0.5, 0.5]),
+        eps=0.0,
+    )
     np.testing.assert_allclose(v, [0.5, 1.0])
     np.testing.assert_allclose(c, [0.5, 0.5])
 
@@ -58,7 +66,9 @@ def test_projection_modes():
     out = project_scores(s, ang, inf, FOV, "fov_blend")
     np.testing.assert_allclose(out, [0.9, 0.3, 0.1, 0.6])
     np.testing.assert_allclose(project_scores(s, ang, inf, FOV, "fov_forward"), 0.9)
-    sect = project_scores(s, np.array([0.0, 1.6, -1.6, 3.0]), np.zeros(4, bool), FOV, "four_sectors")
+    sect = project_scores(
+        s, np.array([0.0, 1.6, -1.6, 3.0]), np.zeros(4, bool), FOV, "four_sectors"
+    )
     np.testing.assert_allclose(sect, [0.9, 0.3, 0.1, 0.05])
     with pytest.raises(ValueError, match="score_projection"):
         project_scores(s, ang, inf, FOV, "bogus")
@@ -71,7 +81,9 @@ def _patch(frame: GridFrame) -> FovPatch:
     mask = np.zeros((41, 41), bool)
     mask[20, 22:40] = True  # ahead
     mask[20, 10] = True  # behind: outside the FOV, must not change
-    return FovPatch(r0=int(r) - 20, c0=int(c) - 20, mask=mask, agent_xy=(float(x), float(y)), heading=0.0)
+    return FovPatch(
+        r0=int(r) - 20, c0=int(c) - 20, mask=mask, agent_xy=(float(x), float(y)), heading=0.0
+    )
 
 
 def test_value_map_updates_only_fov_cells():
@@ -92,5 +104,8 @@ def test_value_map_updates_only_fov_cells():
     np.testing.assert_allclose(vm.value[r0 + 20, c0 + 22 : c0 + 40], 0.5, atol=1e-4)
     # unreadable scores leave the map as it is
     before = vm.value.copy()
-    assert vm.update(p, {"forward": None, "backward": 0.1, "turn_left": 0.1, "turn_right": 0.1}, FOV) == 0
+    assert (
+        vm.update(p, {"forward": None, "backward": 0.1, "turn_left": 0.1, "turn_right": 0.1}, FOV)
+        == 0
+    )
     np.testing.assert_array_equal(before, vm.value)
