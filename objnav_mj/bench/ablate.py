@@ -106,16 +106,33 @@ def run_preset(
     from objnav_mj.bench.episode import resolve_data_paths
     from objnav_mj.bench.records import read_records
     from objnav_mj.bench.report import RunResult, compare_table, write_tables
-    from objnav_mj.bench.rundir import CONFIG_FILE, check_compatible
-    from objnav_mj.bench.runner import preflight, run_benchmark
+    from objnav_mj.bench.rundir import (
+        CONFIG_FILE,
+        RunDirError,
+        check_compatible,
+        file_sha256,
+        scenes_sha256,
+    )
+    from objnav_mj.bench.runner import load_split_episodes, preflight, run_benchmark
 
     configs = resolve_runs(preset, flags, overrides, only)
+    digests: dict[str, tuple[str, str]] = {}
     for name, cfg in configs.items():  # everything checked before any episode runs
-        preflight(cfg)
+        episodes = preflight(cfg)
+        episodes_file, scenes_root = resolve_data_paths(cfg)
+        scenes = scenes_sha256(scenes_root, [e.scene_id for e in episodes])
+        digests[name] = (file_sha256(episodes_file), scenes)
         sub = Path(out_dir) / name
         if (sub / CONFIG_FILE).exists():
-            check_compatible(sub, cfg, resolve_data_paths(cfg)[0])
+            check_compatible(sub, cfg, episodes_file, scenes)
     for name, cfg in configs.items():
+        episodes_file, scenes_root = resolve_data_paths(cfg)
+        scene_ids = [e.scene_id for e in load_split_episodes(cfg)]
+        if (file_sha256(episodes_file), scenes_sha256(scenes_root, scene_ids)) != digests[name]:
+            raise RunDirError(
+                f"{episodes_file} or its scenes changed during the ablation (before run "
+                f"{name!r}); the finished runs used the old version"
+            )
         run_benchmark(cfg, Path(out_dir) / name, progress=progress)
     results = {name: RunResult(name, read_records(Path(out_dir) / name)) for name in configs}
     tables = {}

@@ -219,10 +219,15 @@ def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
     if names and len(names) != len(run_dirs):
         _fail(f"--labels has {len(names)} names for {len(run_dirs)} run directories")
     runs = []
+    data_versions = set()
     for k, d in enumerate(run_dirs):
         doc = read_config_document(d)
         label = names[k] if names else (doc["config"].get("name") or Path(d).name)
         runs.append(RunResult(label, read_records(d)))
+        data = doc.get("data", {})
+        data_versions.add((data.get("episodes_sha256"), data.get("scenes_sha256")))
+    if len(data_versions) > 1:
+        click.echo("note: the runs were made on different versions of the split's files", err=True)
     return runs
 
 

@@ -72,14 +72,33 @@ def _display_path(path: Path) -> str:
         return str(path)
 
 
-def config_document(config: RunConfig, episodes_file: Path) -> dict[str, Any]:
+def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
+    """One digest over the MJCF and metadata files of the scenes a run uses (sorted ids)."""
+    from objnav_mj.scenes.metadata import metadata_path_for
+
+    h = hashlib.sha256()
+    for scene_id in sorted(set(scene_ids)):
+        xml = Path(scenes_root) / scene_id
+        h.update(scene_id.encode() + b"\0" + file_sha256(xml).encode())
+        meta = metadata_path_for(xml)
+        if meta.exists():
+            h.update(file_sha256(meta).encode())
+    return h.hexdigest()
+
+
+def config_document(
+    config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+) -> dict[str, Any]:
     """What config.yaml holds."""
+    data = {
+        "episodes_file": _display_path(episodes_file),
+        "episodes_sha256": file_sha256(episodes_file),
+    }
+    if scenes_digest is not None:
+        data["scenes_sha256"] = scenes_digest
     return {
         "config": resolved_dict(config),
-        "data": {
-            "episodes_file": _display_path(episodes_file),
-            "episodes_sha256": file_sha256(episodes_file),
-        },
+        "data": data,
         "software": software_versions(),
         "created_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
     }
@@ -108,8 +127,10 @@ def load_run_config(run_dir: Path) -> RunConfig:
         raise RunDirError(f"{Path(run_dir) / CONFIG_FILE}: invalid config: {exc}") from None
 
 
-def check_compatible(run_dir: Path, config: RunConfig, episodes_file: Path) -> None:
-    """Refuse (RunDirError) a directory made with another configuration or episode file."""
+def check_compatible(
+    run_dir: Path, config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+) -> None:
+    """Refuse (RunDirError) a directory made with another configuration or data files."""
     doc = read_config_document(run_dir)
     path = Path(run_dir) / CONFIG_FILE
     try:
@@ -132,6 +153,12 @@ def check_compatible(run_dir: Path, config: RunConfig, episodes_file: Path) -> N
             f"{run_dir} was run on a different version of {episodes_file} (sha256 differs); "
             "use another --out"
         )
+    old_scenes = doc.get("data", {}).get("scenes_sha256")
+    if old_scenes and scenes_digest and old_scenes != scenes_digest:
+        raise RunDirError(
+            f"{run_dir} was run on different scene files (scenes sha256 differs from "
+            f"{path}); use another --out"
+        )
     old_sw = doc.get("software", {})
     now = software_versions()
     for key, value in now.items():
@@ -139,18 +166,21 @@ def check_compatible(run_dir: Path, config: RunConfig, episodes_file: Path) -> N
             log.warning("%s: %s was %s, now %s", path, key, old_sw.get(key), value)
 
 
-def prepare_run_dir(run_dir: Path, config: RunConfig, episodes_file: Path) -> bool:
+def prepare_run_dir(
+    run_dir: Path, config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+) -> bool:
     """Create the directory and config.yaml, or check an existing one; True when resuming."""
     run_dir = Path(run_dir)
     path = run_dir / CONFIG_FILE
     if path.exists():
-        check_compatible(run_dir, config, episodes_file)
+        check_compatible(run_dir, config, episodes_file, scenes_digest)
         return True
     if run_dir.exists() and any(p.name != ".gitkeep" for p in run_dir.iterdir()):
         raise RunDirError(f"{run_dir} is not empty and has no {CONFIG_FILE}; use another --out")
     run_dir.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{CONFIG_FILE}.tmp")
-    tmp.write_text(yaml.safe_dump(config_document(config, episodes_file), sort_keys=False))
+    doc = config_document(config, episodes_file, scenes_digest)
+    tmp.write_text(yaml.safe_dump(doc, sort_keys=False))
     tmp.replace(path)
     return False
 

@@ -19,7 +19,13 @@ from objnav_mj.bench.records import (
     step_file_path,
     write_step_file,
 )
-from objnav_mj.bench.rundir import CONFIG_FILE, RunDirError, prepare_run_dir, read_config_document
+from objnav_mj.bench.rundir import (
+    CONFIG_FILE,
+    RunDirError,
+    prepare_run_dir,
+    read_config_document,
+    scenes_sha256,
+)
 
 
 def record(eid: str, success: bool = True) -> dict:
@@ -113,6 +119,22 @@ def test_run_dir_refuses_a_different_config(tmp_path):
     episodes.write_bytes(b"changed")
     with pytest.raises(RunDirError, match="sha256"):
         prepare_run_dir(run, cfg, episodes)
+
+
+def test_run_dir_refuses_changed_scene_files(tmp_path):
+    episodes = tmp_path / "eps.json.gz"
+    episodes.write_bytes(b"placeholder")
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "scenes" / "h.xml").write_text("<mujoco/>")
+    digest = scenes_sha256(tmp_path / "scenes", ["h.xml", "h.xml"])
+    run = tmp_path / "run"
+    prepare_run_dir(run, RunConfig(), episodes, digest)
+    assert read_config_document(run)["data"]["scenes_sha256"] == digest
+    (tmp_path / "scenes" / "h.xml").write_text("<mujoco model='regenerated'/>")
+    changed = scenes_sha256(tmp_path / "scenes", ["h.xml"])
+    assert changed != digest
+    with pytest.raises(RunDirError, match="different scene files"):
+        prepare_run_dir(run, RunConfig(), episodes, changed)
 
 
 def test_run_dir_refuses_a_foreign_non_empty_dir(tmp_path):
