@@ -82,7 +82,7 @@ class AgentConfig(BaseModel):
     # frontiers and waypoint selection
     min_frontier_cells: int = Field(6, ge=1)
     frontier_query_radius_cells: int = Field(2, ge=0)
-    value_tie_margin: float = Field(0.04, ge=0)
+    value_tie_margin: float = Field(0.12, ge=0)
     hysteresis_margin: float = Field(0.06, ge=0)
     waypoint_reached_m: float = Field(0.4, gt=0)
     blacklist_radius_m: float = Field(0.6, gt=0)
