@@ -601,16 +601,21 @@ class Agent:
             self._give_up_goal()
             return None
         d = math.dist(gps, self.goal_xy)
-        confirmed = self.goal_streak >= cfg.goal_stop_confirm_frames
+        # two matched frames in a row, or a candidate seen many times already (the detector
+        # misses now and then even at close range)
+        confirmed = self.goal_streak >= cfg.goal_stop_confirm_frames or self.goal_votes_for >= 4
         if self.goal_in_view and confirmed and (self.goal_near or d <= cfg.stop_radius_m):
             return Action.STOP
         err = bearing_error(self.goal_xy, gps, heading)
         if d <= cfg.stop_radius_m:
             if abs(err) > math.radians(25.0):
                 return turn_towards(self.goal_xy, gps, heading)
-            # facing it from close by and not seeing it: it was not the target after all
+            # facing it from close by and not seeing it: a well-confirmed object is trusted
+            # (STOP), a barely-seen one was not the target after all (give up)
             self.goal_near_miss += 1
             if self.goal_near_miss >= 3:
+                if self.goal_votes_for >= 4 and self.goal_votes_against < self.goal_votes_for:
+                    return Action.STOP
                 self._give_up_goal()
                 return None
             return Action.TURN_LEFT if self.goal_near_miss % 2 else Action.TURN_RIGHT
