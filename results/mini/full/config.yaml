@@ -70,10 +70,15 @@ config:
     replan_every: 4
     lookahead_m: 0.6
     turn_threshold_deg: 20.0
-    stop_radius_m: 0.75
+    stop_radius_m: 0.9
+    approach_min_m: 0.72
+    goal_stop_confirm_frames: 2
     goal_confirm_frames: 2
     goal_require_vlm: true
     goal_give_up_steps: 80
+    investigate_leads: true
+    lead_radius_m: 1.6
+    lead_timeout_steps: 40
     blocked_move_m: 0.05
     no_progress_steps: 20
     no_progress_m: 0.3
@@ -153,6 +158,7 @@ config:
 data:
   episodes_file: episodes/mini.json.gz
   episodes_sha256: a9000248566316bba8ac7bf9aa1935be8b7a2bad80a4a834fbddc2240d90d91b
+  scenes_sha256: 30df9ec3a8887b285a2dab8d836af2169298c474c18bc64992a1dc14caac9996
 software:
   python: 3.11.7
   objnav-mj: 0.1.0
@@ -162,4 +168,4 @@ software:
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
   scene_generator: 1.1.0
-created_utc: '2026-12-13T08:00:36Z'
+created_utc: '2026-12-13T08:26:05Z'
