@@ -26,6 +26,7 @@ for split in "${splits[@]}"; do
     objnav-bench report "${dest}/${run}" --out "${dest}/${run}/report" > /dev/null 2>&1
   done
   objnav-bench compare "${dest}/full" "${dest}/frontier" "${dest}/random" \
+    --title "${split}: default full agent (offline prior scorer) vs baselines" \
     --out "${dest}" > /dev/null
   echo "${dest}: written (summary.md, compare.csv, compare.tex, <run>/report/)"
 done

@@ -235,8 +235,11 @@ def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
 @click.argument("run_dirs", nargs=-1, required=True, type=click.Path(path_type=Path))
 @click.option("--labels", default=None, help="Comma-separated row names (default: run names).")
 @click.option("--out", type=click.Path(path_type=Path), default=None, help="Write tables here.")
+@click.option("--title", default="comparison", help="Heading of the written summary.md.")
 @click.option("--html", is_flag=True, help="Also write a static HTML comparison.")
-def compare(run_dirs: tuple[Path, ...], labels: str | None, out: Path | None, html: bool) -> None:
+def compare(
+    run_dirs: tuple[Path, ...], labels: str | None, out: Path | None, title: str, html: bool
+) -> None:
     """Runs side by side (SR, SPL in %, N, 95% CI; best in bold), like the paper's Tables 2-3."""
     from objnav_mj.bench.report import compare_table, to_markdown, write_tables
 
@@ -250,7 +253,7 @@ def compare(run_dirs: tuple[Path, ...], labels: str | None, out: Path | None, ht
     if any(i != ids[0] for i in ids):
         click.echo("note: the runs cover different episodes; N differs or sets differ", err=True)
     if out is not None:
-        write_tables({"compare": table}, out, "comparison", bold=True)
+        write_tables({"compare": table}, out, title, bold=True)
         click.echo(f"tables written to {out}/", err=True)
     if html:
         path = _html_hook("compare_html")(list(run_dirs), [r.label for r in runs], out or Path("."))
