@@ -45,6 +45,33 @@ def file_sha256(path: Path) -> str:
     return h.hexdigest()
 
 
+def _git_commit() -> str:
+    """HEAD of the source checkout, '+dirty' when objnav_mj/ has local changes; 'unknown'."""
+    import subprocess
+
+    from objnav_mj.paths import PACKAGE_DIR
+
+    repo = PACKAGE_DIR.parent
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(repo), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(repo), "status", "--porcelain", "--", "objnav_mj"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head + ("+dirty" if dirty else "")
+
+
 def software_versions() -> dict[str, str]:
     """Versions of Python, the packages that shape results, and the scene generator."""
     out = {"python": platform.python_version()}
@@ -53,6 +80,7 @@ def software_versions() -> dict[str, str]:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             out[name] = "not installed"
+    out["git_commit"] = _git_commit()
     try:
         from objnav_mj.scenes.version import GENERATOR_VERSION
 
