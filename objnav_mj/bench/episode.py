@@ -8,7 +8,6 @@ what order.
 
 from __future__ import annotations
 
-import hashlib
 import logging
 import math
 import time
@@ -20,13 +19,9 @@ import numpy as np
 from objnav_mj.bench.config import RunConfig
 from objnav_mj.bench.failures import GroundTruth, Trajectory, classify_failure
 from objnav_mj.bench.records import write_step_file
+from objnav_mj.seeding import stable_hash
 
 log = logging.getLogger(__name__)
-
-
-def stable_hash(text: str) -> int:
-    """First 8 bytes of sha256 as an int (never Python's salted `hash`)."""
-    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
 
 
 def episode_seed(run_seed: int, episode_id: str) -> int:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import logging
 import math
 from pathlib import Path
@@ -12,6 +11,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial import cKDTree
 
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
+from objnav_mj.seeding import stable_hash
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.oracle import plan_actions
@@ -31,11 +31,6 @@ class SamplingConfig(BaseModel):
     min_ratio: float = Field(1.0, ge=1.0, description="minimum geodesic / euclidean ratio")
     categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
     max_tries: int = Field(100, gt=0)
-
-
-def stable_hash(text: str) -> int:
-    """First 8 bytes of sha256 as an int (never Python's salted hash)."""
-    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "little")
 
 
 def scene_goals(world: World, categories: list[str]) -> dict[str, list[Goal]]:
@@ -130,7 +125,7 @@ def generate_episodes_for_dir(
 ) -> list[Episode]:
     """Episodes for every `*.xml` in a directory; scene ids relative to `scenes_root`.
 
-    Each scene draws from `default_rng([seed, stable_hash(scene_id)])`, so adding a scene
+    Each scene draws from `default_rng([seed, stable_hash(scene_id, "little")])`, so adding a scene
     never changes another scene's episodes.
     """
     scenes_dir = Path(scenes_dir)
@@ -143,6 +138,6 @@ def generate_episodes_for_dir(
     for xml in xmls:
         scene_id = xml.resolve().relative_to(root.resolve()).as_posix()
         world = World(xml, config)
-        rng = np.random.default_rng([seed, stable_hash(scene_id)])
+        rng = np.random.default_rng([seed, stable_hash(scene_id, byteorder="little")])
         episodes += sample_scene_episodes(world, scene_id, per_scene, rng, sampling)
     return episodes

@@ -18,6 +18,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSION
+from objnav_mj.seeding import parse_seeds
 
 MANIFEST_VERSION = 1
 
@@ -39,26 +40,6 @@ class SplitSpec(BaseModel):
     def seeds(self) -> list[int]:
         """Seeds from a spec like '1000-1009' or '1,5,7-9'."""
         return parse_seeds(self.scene_seeds)
-
-
-def parse_seeds(text: str) -> list[int]:
-    """'0-3,7' -> [0, 1, 2, 3, 7]; ValueError naming the bad part."""
-    out: list[int] = []
-    for part in str(text).split(","):
-        part = part.strip()
-        if not part:
-            continue
-        try:
-            if "-" in part:
-                lo, hi = (int(v) for v in part.split("-", 1))
-                if hi < lo:
-                    raise ValueError
-                out.extend(range(lo, hi + 1))
-            else:
-                out.append(int(part))
-        except ValueError as exc:
-            raise ValueError(f"bad seed range {part!r} (want e.g. '0-19' or '3,5,7')") from exc
-    return out
 
 
 def load_specs(path: Path | None = None) -> dict[str, SplitSpec]:

@@ -11,26 +11,13 @@ import click
 
 
 def parse_seeds(text: str) -> list[int]:
-    """'0-19' or '0,3,7-9' -> sorted unique seeds; BadParameter on anything else."""
-    seeds: set[int] = set()
-    for part in text.split(","):
-        part = part.strip()
-        if not part:
-            continue
-        try:
-            if "-" in part:
-                lo, hi = (int(v) for v in part.split("-", 1))
-                if hi < lo:
-                    raise ValueError
-                seeds.update(range(lo, hi + 1))
-            else:
-                seeds.add(int(part))
-        except ValueError:
-            raise click.BadParameter(f"{part!r} is not a seed or a range like 0-19",
-                                     param_hint="--seeds") from None
-    if not seeds or min(seeds) < 0:
-        raise click.BadParameter(f"{text!r}: need non-negative seeds", param_hint="--seeds")
-    return sorted(seeds)
+    """'0-19' or '0,3,7-9' -> sorted unique seeds; click.BadParameter naming --seeds otherwise."""
+    from objnav_mj.seeding import parse_seeds as parse
+
+    try:
+        return parse(text)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--seeds") from None
 
 
 @click.command("scenes")

@@ -10,7 +10,6 @@ found, score noise, format) make it imperfect on purpose. Each answer is a pure 
 
 from __future__ import annotations
 
-import hashlib
 import math
 import time
 from dataclasses import dataclass
@@ -20,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.map_image import OBSTACLE
@@ -31,11 +31,6 @@ PRIOR_MODEL = "prior-cooccurrence-v1"
 REGIONS = ("left", "center", "right")
 MAX_RAY_M = 3.0
 MIN_CONFIDENCE = 0.3
-
-
-def stable_hash(text: str) -> int:
-    """First 8 bytes of sha256 as int (never Python's salted hash)."""
-    return int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:8], "big")
 
 
 @dataclass
