@@ -60,7 +60,7 @@ config:
     vlm_every_n_steps: 1
     min_frontier_cells: 6
     frontier_query_radius_cells: 2
-    value_tie_margin: 0.04
+    value_tie_margin: 0.12
     hysteresis_margin: 0.06
     waypoint_reached_m: 0.4
     blacklist_radius_m: 0.6
@@ -167,5 +167,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
+  git_commit: 6d1fbf7cf2156fc25d0605ee75564c70c0bce8ed
   scene_generator: 1.1.0
-created_utc: '2026-12-13T08:32:25Z'
+created_utc: '2026-12-13T09:09:56Z'
