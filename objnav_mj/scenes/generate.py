@@ -10,9 +10,9 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
+from objnav_mj.mj import mujoco
 from objnav_mj.scenes.floorplan import FloorPlan, generate_floor_plan
 from objnav_mj.scenes.metadata import Door, Room, SceneMetadata, SceneObject, save_metadata
 from objnav_mj.scenes.mjcf import ObjectInstance, build_spec

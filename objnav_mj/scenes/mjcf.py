@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
+from objnav_mj.mj import mujoco
 from objnav_mj.scenes.floorplan import FloorPlan, Rect, exterior_walls, wall_boxes, windows
 from objnav_mj.scenes.furniture import (
     LAMPSHADE_MATERIAL,

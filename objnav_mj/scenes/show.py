@@ -155,7 +155,7 @@ class EgoRenderer:
         from objnav_mj.gl import INSTALL_HINT, GLBackendError, select_gl_backend
 
         backend = select_gl_backend()
-        import mujoco
+        from objnav_mj.mj import mujoco
 
         self.model = model
         model.vis.global_.fovy = vertical_fov_deg(HFOV_DEG, width, height)  # type: ignore[attr-defined]
@@ -181,8 +181,7 @@ class EgoRenderer:
     def visible_categories(self, x: float, y: float, heading: float,
                            min_pixels: int = 400) -> dict[str, int]:
         """Category -> pixel count in the segmentation render of this view (geom-name tags)."""
-        import mujoco
-
+        from objnav_mj.mj import mujoco
         from objnav_mj.scenes.furniture import BUILDERS
         from objnav_mj.scenes.metadata import parse_object_geom_name
 

@@ -13,11 +13,11 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import mujoco
 import numpy as np
 from scipy import ndimage
 from skimage.draw import polygon as draw_polygon
 
+from objnav_mj.mj import mujoco
 from objnav_mj.scenes.metadata import (
     SceneFileError,
     SceneMetadata,

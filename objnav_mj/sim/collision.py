@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from objnav_mj.sim.mj import mujoco
+from objnav_mj.mj import mujoco
 from objnav_mj.sim.scene import SimScene
 
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from objnav_mj.sim.mj import mujoco
+from objnav_mj.mj import mujoco
 
 _ROUND = (mujoco.mjtGeom.mjGEOM_CYLINDER, mujoco.mjtGeom.mjGEOM_CAPSULE)
 _UNIT_CORNERS = np.array(

@@ -18,9 +18,9 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
+from objnav_mj.mj import mujoco
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.footprint import Footprint, geom_footprint
-from objnav_mj.sim.mj import mujoco
 
 _SHIFT = 4  # sub-pixel bits for cv2 rasterisation
 _PAD = 0.5  # metres of grid padding around the house bounds

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from objnav_mj.gl import make_gl_context
-from objnav_mj.sim.mj import mujoco
+from objnav_mj.mj import mujoco
 from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
 
 _GL_CONTEXT: object | None = None

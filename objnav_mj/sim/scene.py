@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from objnav_mj.mj import mujoco
 from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
     SceneFileError,
@@ -25,7 +26,6 @@ from objnav_mj.scenes.metadata import (
     metadata_path_for,
 )
 from objnav_mj.sim.config import SimConfig
-from objnav_mj.sim.mj import mujoco
 from objnav_mj.types import TARGET_CATEGORIES
 
 log = logging.getLogger(__name__)

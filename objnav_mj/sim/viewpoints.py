@@ -15,10 +15,10 @@ import math
 import numpy as np
 from scipy import ndimage
 
+from objnav_mj.mj import mujoco
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.footprint import geom_footprint
 from objnav_mj.sim.grid import NavigableGrid
-from objnav_mj.sim.mj import mujoco
 from objnav_mj.sim.scene import SimScene
 
 _MAX_TARGETS = 40

@@ -1,4 +1,4 @@
-"""The one place the simulator imports mujoco: GL backend chosen first, failures explained.
+"""The one place objnav_mj imports mujoco: GL backend chosen first, failures explained.
 
 MuJoCo picks its GL backend from MUJOCO_GL at import time, and with a missing library the
 import itself fails deep inside PyOpenGL; this turns that into a GLBackendError with a hint.
