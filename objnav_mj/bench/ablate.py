@@ -110,8 +110,8 @@ def run_preset(
         CONFIG_FILE,
         RunDirError,
         check_compatible,
-        file_sha256,
         scenes_sha256,
+        sha256_file,
     )
     from objnav_mj.bench.runner import load_split_episodes, preflight, run_benchmark
 
@@ -121,14 +121,14 @@ def run_preset(
         episodes = preflight(cfg)
         episodes_file, scenes_root = resolve_data_paths(cfg)
         scenes = scenes_sha256(scenes_root, [e.scene_id for e in episodes])
-        digests[name] = (file_sha256(episodes_file), scenes)
+        digests[name] = (sha256_file(episodes_file), scenes)
         sub = Path(out_dir) / name
         if (sub / CONFIG_FILE).exists():
             check_compatible(sub, cfg, episodes_file, scenes)
     for name, cfg in configs.items():
         episodes_file, scenes_root = resolve_data_paths(cfg)
         scene_ids = [e.scene_id for e in load_split_episodes(cfg)]
-        if (file_sha256(episodes_file), scenes_sha256(scenes_root, scene_ids)) != digests[name]:
+        if (sha256_file(episodes_file), scenes_sha256(scenes_root, scene_ids)) != digests[name]:
             raise RunDirError(
                 f"{episodes_file} or its scenes changed during the ablation (before run "
                 f"{name!r}); the finished runs used the old version"

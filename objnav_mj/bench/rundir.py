@@ -25,6 +25,7 @@ from objnav_mj.bench.config import (
     identity_dict,
     resolved_dict,
 )
+from objnav_mj.episodes.splits import sha256_file
 
 log = logging.getLogger(__name__)
 
@@ -34,15 +35,6 @@ _PACKAGES = ("objnav-mj", "mujoco", "numpy", "scipy", "pydantic", "opencv-python
 
 class RunDirError(ValueError):
     """The output directory belongs to a different configuration or is unreadable."""
-
-
-def file_sha256(path: Path) -> str:
-    """sha256 hex digest of a file."""
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def _git_commit() -> str:
@@ -107,10 +99,10 @@ def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
     h = hashlib.sha256()
     for scene_id in sorted(set(scene_ids)):
         xml = Path(scenes_root) / scene_id
-        h.update(scene_id.encode() + b"\0" + file_sha256(xml).encode())
+        h.update(scene_id.encode() + b"\0" + sha256_file(xml).encode())
         meta = metadata_path_for(xml)
         if meta.exists():
-            h.update(file_sha256(meta).encode())
+            h.update(sha256_file(meta).encode())
     return h.hexdigest()
 
 
@@ -120,7 +112,7 @@ def config_document(
     """What config.yaml holds."""
     data = {
         "episodes_file": _display_path(episodes_file),
-        "episodes_sha256": file_sha256(episodes_file),
+        "episodes_sha256": sha256_file(episodes_file),
     }
     if scenes_digest is not None:
         data["scenes_sha256"] = scenes_digest
@@ -176,7 +168,7 @@ def check_compatible(
             "use another --out or the same settings"
         )
     old_sha = doc.get("data", {}).get("episodes_sha256")
-    if old_sha and old_sha != file_sha256(episodes_file):
+    if old_sha and old_sha != sha256_file(episodes_file):
         raise RunDirError(
             f"{run_dir} was run on a different version of {episodes_file} (sha256 differs); "
             "use another --out"

@@ -16,7 +16,7 @@ from typing import Any
 from objnav_mj.bench.config import ConfigError, RunConfig
 from objnav_mj.bench.episode import resolve_data_paths
 from objnav_mj.bench.records import STEPS_DIR, RecordWriter, read_records, records_by_id
-from objnav_mj.bench.rundir import RunDirError, file_sha256, prepare_run_dir, scenes_sha256
+from objnav_mj.bench.rundir import RunDirError, prepare_run_dir, scenes_sha256, sha256_file
 
 log = logging.getLogger(__name__)
 
@@ -116,7 +116,7 @@ def run_benchmark(
     run_dir = Path(out_dir) if out_dir is not None else default_out_dir(config)
     episodes_file, scenes_root = resolve_data_paths(config)
     scene_ids = [e.scene_id for e in episodes]
-    digest = (file_sha256(episodes_file), scenes_sha256(scenes_root, scene_ids))
+    digest = (sha256_file(episodes_file), scenes_sha256(scenes_root, scene_ids))
     prepare_run_dir(run_dir, config, episodes_file, digest[1])
     done = records_by_id(read_records(run_dir, repair=True))
     for stale in (run_dir / STEPS_DIR).glob(".*.tmp"):  # a killed worker's half-written file
@@ -151,7 +151,7 @@ def run_benchmark(
                 bar.update(1)
     finally:
         bar.close()
-    if (file_sha256(episodes_file), scenes_sha256(scenes_root, scene_ids)) != digest:
+    if (sha256_file(episodes_file), scenes_sha256(scenes_root, scene_ids)) != digest:
         raise RunDirError(
             f"{episodes_file} or its scenes changed while {run_dir} was running: the directory "
             "mixes two versions of the split; delete it and run again"
