@@ -154,7 +154,8 @@ def _display_frame(df: pd.DataFrame, bold: str | None) -> pd.DataFrame:
     for col in df.columns:
         if col.endswith("_lo") or col.endswith("_hi"):
             continue
-        cells = [_fmt(v, 3 if col.endswith("_s") or "per_" in col else 1) for v in df[col]]
+        precise = col.endswith(("_s", "_rate")) or "per_" in col  # small costs and fractions
+        cells = [_fmt(v, 3 if precise else 1) for v in df[col]]
         if col in best:
             cells = [
                 (bold.format(c) if np.isclose(float(v), best[col]) else c)

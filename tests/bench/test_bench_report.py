@@ -101,3 +101,16 @@ def test_compare_bolds_the_best_and_shows_intervals(tmp_path):
 def test_run_tables_of_no_records_is_an_error():
     with pytest.raises(ValueError, match="no finished episodes"):
         run_tables([])
+
+
+def test_vlm_cost_markdown_keeps_small_fractions_visible():
+    import pandas as pd
+
+    from objnav_mj.bench.report import to_markdown, vlm_cost_table
+
+    df = pd.DataFrame(
+        {"vlm_calls": [100], "vlm_latency_s": [1.0], "vlm_tokens": [10],
+         "parse_failures": [2], "wall_time_s": [1.0]}
+    )
+    md = to_markdown(vlm_cost_table(df))
+    assert "| 0.020 " in md  # a 2% parse-failure rate must not print as 0.0
