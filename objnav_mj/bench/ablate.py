@@ -14,7 +14,13 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from objnav_mj.bench.config import ConfigError, RunConfig, build_run_config, load_yaml_mapping
+from objnav_mj.bench.config import (
+    ConfigError,
+    RunConfig,
+    build_run_config,
+    format_validation_error,
+    load_yaml_mapping,
+)
 
 
 class PresetTable(BaseModel):
@@ -61,9 +67,7 @@ def load_preset(name_or_path: str) -> Preset:
     try:
         preset = Preset.model_validate(raw)
     except ValidationError as exc:
-        first = exc.errors()[0]
-        key = ".".join(str(p) for p in first["loc"])
-        raise ConfigError(f"{path}: key {key!r}: {first['msg']}") from None
+        raise ConfigError(format_validation_error(exc, f"{path}: ")) from None
     for table_name, table in preset.tables.items():
         for run in table.rows:
             if run not in preset.runs:

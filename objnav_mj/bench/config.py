@@ -89,7 +89,8 @@ SECRET_FIELDS: tuple[tuple[str, str], ...] = (("vlm", "api_key"),)
 """Never written to config.yaml, never compared."""
 
 
-def _format_validation_error(exc: ValidationError, where: str) -> str:
+def format_validation_error(exc: ValidationError, where: str) -> str:
+    """One line naming the first bad key, its message and value, and how many more there are."""
     first = exc.errors()[0]
     key = ".".join(str(p) for p in first["loc"])
     value = first.get("input")
@@ -103,7 +104,7 @@ def validate_run_config(raw: dict[str, Any], where: str = "") -> RunConfig:
     try:
         return RunConfig.model_validate(raw)
     except ValidationError as exc:
-        raise ConfigError(_format_validation_error(exc, where)) from None
+        raise ConfigError(format_validation_error(exc, where)) from None
 
 
 def load_yaml_mapping(path: Path) -> dict[str, Any]:
