@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -165,7 +166,9 @@ def generate_episodes_for_dir(
             scene_id = f"{scene_id_dir}/{xml.name}"
         else:
             scene_id = xml.resolve().relative_to(root.resolve()).as_posix()
-        jobs.append((xml, scene_id, per_scene, seed, config, sampling, sampler))
+        jobs.append((xml, scene_id, per_scene, seed, config, sampling, sampler, None))
+    if sampler == 2:
+        jobs = _with_category_plan(jobs, per_scene, seed, sampling)
     if workers <= 1 or len(jobs) <= 1:
         per_house = [_scene_episodes(job) for job in jobs]
     else:  # houses are independent: same episodes in any order, gathered in file order
@@ -178,10 +181,50 @@ def _scene_episodes(job: tuple) -> list[Episode]:
     """One scene's episodes (a process-pool job)."""
     from objnav_mj.episodes.sampling_v2 import SamplingConfigV2, sample_scene_episodes_v2
 
-    xml, scene_id, per_scene, seed, config, sampling, sampler = job
+    xml, scene_id, per_scene, seed, config, sampling, sampler, plan = job
     world = World(xml, config)
     rng = np.random.default_rng([seed, stable_hash(scene_id, byteorder="little")])
     if sampler == 1:
         return sample_scene_episodes(world, scene_id, per_scene, rng, sampling)
     v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
-    return sample_scene_episodes_v2(world, scene_id, per_scene, rng, v2)
+    planned, rarest_first = plan if plan is not None else (None, None)
+    return sample_scene_episodes_v2(world, scene_id, per_scene, rng, v2, planned, rarest_first)
+
+
+def _with_category_plan(
+    jobs: list[tuple], per_scene: int, seed: int, sampling: SamplingConfig | None
+) -> list[tuple]:
+    """The v2 jobs with each house's share of one split-wide category plan (category_plan.py),
+    from the instance counts in the houses' metadata; the plan draws from its own stream."""
+    from objnav_mj.episodes.category_plan import plan_categories
+    from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
+    from objnav_mj.scenes.derive import scene_metadata
+
+    v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
+    n_cross = int(round(v2.cross_storey_share * per_scene))
+    counts, reserved = [], []
+    for job in jobs:
+        meta = scene_metadata(job[0])
+        held: dict[str, int] = {}
+        storeys: dict[str, set[int]] = {}
+        for obj in meta.objects:
+            if obj.category in v2.categories:
+                held[obj.category] = held.get(obj.category, 0) + 1
+                storeys.setdefault(obj.category, set()).add(obj.storey or 0)
+        counts.append(held)
+        one_storey = {c for c, ks in storeys.items() if len(ks) == 1}
+        reserved.append((one_storey, n_cross if len(meta.storeys or ()) > 1 else 0))
+    rng = np.random.default_rng([seed, stable_hash("category_plan", byteorder="little")])
+    plans = plan_categories(
+        counts,
+        v2.categories,
+        per_scene,
+        rng,
+        share_bounds=v2.share_bounds,
+        max_single=v2.max_single_per_house,
+        max_multi=v2.max_multi_per_house,
+        reserved=reserved,
+    )
+    totals = Counter(c for plan in plans for c in plan)
+    rarest_first = sorted(v2.categories, key=lambda c: (totals[c], v2.categories.index(c)))
+    return [(*job[:-1], (plan, rarest_first)) for job, plan in zip(jobs, plans, strict=True)]

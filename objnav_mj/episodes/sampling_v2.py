@@ -2,14 +2,17 @@
 
 Per episode, in this order:
 
-- goal category: the categories used least so far in this house first, a single-instance
-  category counting one use fewer (it may serve two episodes before a multi-instance one
-  serves its first: >= 40% single-instance episodes where the houses have such categories),
-  ties broken by the scene's random generator; each house is sampled on its own, so houses
-  can run in parallel;
+- goal category: the house's share of the split-wide category plan (category_plan.py:
+  balanced categories, as many single-instance episodes as the houses allow), the cross-storey
+  episodes choosing first among the categories whose instances stand on one storey; when a
+  planned category has no valid start, the split's least planned categories first; without a
+  plan, the categories used least so far in this house, a single-instance one counting one use
+  fewer, ties broken by the scene's random generator.
+  Given the plan, each house is sampled on its own, so houses can run in parallel;
 - d0 stratum: cycled over a shuffled list of `strata` (geodesic metres to the nearest goal view
-  point; every bin is >= `min_geodesic` = 3 m, and the bins put the median near 8 m and a quarter
-  of the episodes over 12 m);
+  point; every bin is >= `min_geodesic` = 3 m; six bins, one sixth of the episodes under 6 m:
+  measured on train houses, a random walk with the detector solves about 80% of those and
+  almost none beyond 7 m, so this share bounds what a random walk can reach);
 - in a house with two storeys, `cross_storey_share` of its episodes start on a storey where no
   goal instance is (every goal on the other storey); the others start on a storey with one;
 - a start cell on a storey's floor (not on stairs) in the stratum, collision-free under MuJoCo,
@@ -17,8 +20,9 @@ Per episode, in this order:
   room holding a goal instance, with no goal instance visible over a full 360 deg turn
   (checks.py), and from which the oracle's action-lattice planner reaches a goal.
 
-A requirement that a house cannot meet is relaxed in the order ratio, stratum, storey (never
-the 3 m minimum, the visibility rule or the start room), and the relaxation is logged.
+A requirement that a house cannot meet is relaxed in the order ratio, stratum (the next
+shorter strata first, then any distance >= 3 m), storey (never the 3 m minimum, the visibility
+rule or the start room), and the relaxation is logged.
 """
 
 from __future__ import annotations
@@ -50,12 +54,25 @@ class SamplingConfigV2(BaseModel):
 
     min_geodesic: float = Field(3.0, gt=0.0)
     strata: list[tuple[float, float]] = Field(
-        default_factory=lambda: [(3.0, 6.0), (6.0, 9.0), (9.0, 12.0), (12.0, 40.0)]
+        default_factory=lambda: [
+            (3.0, 6.0),
+            (6.0, 9.0),
+            (9.0, 12.0),
+            (12.0, 15.0),
+            (15.0, 20.0),
+            (20.0, 40.0),
+        ]
     )
     min_ratio: float = Field(1.2, ge=1.0)
     ratio_share: float = Field(0.6, ge=0.0, le=1.0)
     cross_storey_share: float = Field(0.4, ge=0.0, le=1.0)
     categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
+    share_bounds: tuple[float, float] = (0.12, 0.22)
+    """Each category's share of a planned split's episodes (uniform would be 1/6)."""
+    max_single_per_house: int = Field(3, ge=1)
+    """Episodes of one house whose category it holds once (planned splits)."""
+    max_multi_per_house: int = Field(2, ge=1)
+    """Episodes of one house whose category it holds several times (planned splits)."""
     max_tries: int = Field(60, gt=0)
     check_plan: bool = True
 
@@ -99,8 +116,12 @@ def sample_scene_episodes_v2(
     count: int,
     rng: np.random.Generator,
     sampling: SamplingConfigV2 | None = None,
+    planned: list[str] | None = None,
+    rarest_first: list[str] | None = None,
 ) -> list[Episode]:
-    """`count` v2 episodes in one scene."""
+    """`count` v2 episodes in one scene (`planned`: this house's categories from the split's
+    category plan, one per episode; `rarest_first`: the categories by their planned share of
+    the split, smallest first, the order in which off-plan fallbacks are tried)."""
     cfg = sampling or SamplingConfigV2()
     used: Counter = Counter()  # categories of this house's episodes so far
     goals = scene_goals(world, cfg.categories)
@@ -118,10 +139,17 @@ def sample_scene_episodes_v2(
     n_ratio = int(math.ceil(cfg.ratio_share * count))
     ratio_plan = [i < n_ratio for i in rng.permutation(count)]
     stem = Path(scene_id).stem
+    remaining = [c for c in (planned or []) if c in goals]
     episodes: list[Episode] = []
-    for j in range(count):
+    # cross-storey slots choose first: they need a category whose instances share one storey
+    for j in sorted(range(count), key=lambda i: not cross_plan[i]):
         cross = cross_plan[j]
-        order = _category_order(goals, used, rng)
+        fallback = _category_order(goals, used, rng)
+        first = sorted(set(remaining), key=fallback.index)
+        rest = [c for c in fallback if c not in first]
+        if rarest_first:  # off the plan, keep the split balanced: its rarest categories first
+            rest.sort(key=lambda c: rarest_first.index(c) if c in rarest_first else len(goals))
+        order = first + rest
         if cross:  # a category whose instances all stand on one storey, started elsewhere
             order = [c for c in order if len(goal_storeys[c]) == 1] or order
         episode = None
@@ -145,8 +173,10 @@ def sample_scene_episodes_v2(
             log.warning("%s: no valid v2 start for episode %d", scene_id, j)
             continue
         used[episode.object_category] += 1
+        if episode.object_category in remaining:
+            remaining.remove(episode.object_category)
         episodes.append(episode)
-    return episodes
+    return sorted(episodes, key=lambda e: e.episode_id)
 
 
 def _sample_one(
@@ -169,9 +199,13 @@ def _sample_one(
     else:
         storeys = all_storeys
     lo_all = cfg.min_geodesic
+    # a stratum without a valid start gives way to the next shorter ones, longest first, so a
+    # relaxed episode stays as long as the house allows (not a uniform draw, mostly short)
+    shorter = sorted((s for s in cfg.strata if s[0] < stratum[0]), reverse=True)
     attempts = [
         (storeys, stratum, want_ratio),
         (storeys, stratum, False),
+        *[(storeys, s, False) for s in shorter],
         (storeys, (lo_all, math.inf), False),
         (all_storeys, (lo_all, math.inf), False),
     ]

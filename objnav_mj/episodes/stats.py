@@ -106,7 +106,22 @@ def split_statistics(
             float(np.mean([e["cross"] for e in two])) if two else 0.0
         ),
         "categories": dict(sorted(Counter(ep.object_category for ep in episodes).items())),
+        "d0_strata": _strata_counts(d0),
     }
+
+
+D0_STRATA_EDGES = (3.0, 6.0, 9.0, 12.0, 15.0, 20.0)
+"""Edges of the d0 bins that split-stats counts (the v2 sampler's default strata)."""
+
+
+def _strata_counts(d0: list[float]) -> dict[str, int]:
+    """Episodes per d0 bin: under 3 m, 3-6, 6-9, 9-12, 12-15, 15-20, 20 m and over."""
+    edges = D0_STRATA_EDGES
+    labels = [f"<{edges[0]:g}"]
+    labels += [f"{a:g}-{b:g}" for a, b in zip(edges, edges[1:], strict=False)]
+    labels += [f">={edges[-1]:g}"]
+    bins = np.digitize(np.asarray(d0, dtype=np.float64), edges)
+    return {label: int((bins == i).sum()) for i, label in enumerate(labels)}
 
 
 def format_statistics(name: str, stats: dict[str, Any]) -> str:
@@ -140,6 +155,11 @@ def format_statistics(name: str, stats: dict[str, Any]) -> str:
         f"  cross-storey (two-storey houses, {stats['two_storey_episodes']} episodes) "
         f"{pct('share_cross_storey_in_two_storey_houses')}",
         "  categories               "
-        + ", ".join(f"{c} {k}" for c, k in stats["categories"].items()),
+        + ", ".join(
+            f"{c} {k} ({100.0 * k / max(stats['episodes'], 1):.0f}%)"
+            for c, k in stats["categories"].items()
+        ),
+        "  d0 strata (m)            "
+        + ", ".join(f"{b} {k}" for b, k in stats.get("d0_strata", {}).items()),
     ]
     return "\n".join(lines)

@@ -63,3 +63,28 @@ def test_visibility_check_sees_a_goal_in_plain_view(world):
     assert goal_visible_from_start(world, (6.0, 3.5, 0.0), sofa)
     # the bed upstairs is not visible from the ground floor
     assert not goal_visible_from_start(world, (6.0, 3.5, 0.0), world.instances_of("bed"))
+
+
+@pytest.mark.slow
+def test_v2_sampler_follows_the_category_plan(world):
+    """A house's planned categories are the ones its episodes get (repeats included), and the
+    cross-storey episodes take the planned categories whose instances share one storey."""
+    plan = ["sofa", "sofa", "bed", "tv_monitor", "plant"]
+    episodes = sample_scene_episodes_v2(
+        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan
+    )
+    assert sorted(e.object_category for e in episodes) == sorted(plan)
+    assert sum(e.info["cross_storey"] for e in episodes) == 2
+    assert [e.episode_id for e in episodes] == sorted(e.episode_id for e in episodes)
+
+
+@pytest.mark.slow
+def test_v2_sampler_falls_back_to_the_rarest_planned_category(world):
+    """A planned category without instances here is replaced by the split's rarest one."""
+    plan = ["sofa", "bathtub", "bed", "tv_monitor", "plant"]
+    rarest = ["toilet", "chair", "plant", "bed", "tv_monitor", "sofa"]
+    episodes = sample_scene_episodes_v2(
+        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan, rarest_first=rarest
+    )
+    got = Counter(e.object_category for e in episodes)
+    assert got["toilet"] == 1 and got["sofa"] == 1 and got["bed"] == 1

@@ -130,6 +130,11 @@ def test_split_stats_prints_the_v1_figures():
     assert stats["share_d0_under_3m"] == pytest.approx(sum(d < 3 for d in d0) / 10)
     assert stats["two_storey_houses"] == 0 and 20 < stats["area_m2"]["mean"] < 90
     assert sum(stats["categories"].values()) == 10
+    strata = stats["d0_strata"]
+    assert sum(strata.values()) == 10
+    assert strata["<3"] == sum(d < 3 for d in d0)
+    assert strata[">=20"] == sum(d >= 20 for d in d0)
+    assert strata["12-15"] == sum(12 <= d < 15 for d in d0)
     text = CliRunner().invoke(main, ["split-stats", "mini_v1"])
     assert "goal visible from start" in text.output and "d0 (m)" in text.output
 

@@ -33,7 +33,7 @@ splits:
     scene_generator: 2
     episode_sampler: 2
   val:
-    scene_seeds: "1100-1113,1115-1170"  # 1114: generator 2.0.0 raises (reported)
+    scene_seeds: "1100-1159"
     episodes_per_scene: 5
     episode_seed: 1100
     scene_generator: 2
