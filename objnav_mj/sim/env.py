@@ -81,11 +81,16 @@ class ObjectNavEnv(gym.Env):
         render_sensors: bool = True,
         split: str = "val",
         episodes_path: Path | str | None = None,
+        cull_privileged: bool = True,
     ) -> None:
         """`config`: a SimConfig, its dict, or a YAML file; episodes for option-less resets come
-        from `episodes`, else `episodes_path`, else the `split`'s file (read on first use)."""
+        from `episodes`, else `episodes_path`, else the `split`'s file (read on first use).
+        `cull_privileged=False` renders the privileged pass every step (same figures, slower:
+        for checking the culling)."""
         self.config = _as_sim_config(config)
         self.render_sensors = render_sensors  # False: blank images (oracle / metric checks)
+        self.cull_privileged = cull_privileged
+        self.privileged_passes = [0, 0]  # [rendered, skipped: no goal geom could be in view]
         self.scenes_root = Path(scenes_root) if scenes_root is not None else data_root() / "scenes"
         self.episodes = list(episodes or [])
         self.episodes_path = Path(episodes_path) if episodes_path else episodes_file(split)
@@ -140,6 +145,7 @@ class ObjectNavEnv(gym.Env):
         self._previous_distance = math.inf
         self.pitch = 0.0
         self._privileged_ids: np.ndarray | None = None
+        self._target_geoms: np.ndarray | None = None  # mask of the goal category's geoms
 
     def load_scene(self, scene_path: Path) -> World:
         """Make `scene_path` current (no-op when it already is); reuses the GL context."""
@@ -206,6 +212,10 @@ class ObjectNavEnv(gym.Env):
         self._goal_field = world.field_to_points(key, vps if world.num_storeys > 1 else vps[:, :2])
         self._d0 = float(episode.info.get("geodesic_distance", self._distance_to_goal()))
         self._previous_distance = self._distance_to_goal()
+        scene = world.scene
+        self._target_geoms = np.zeros(scene.model.ngeom, dtype=bool)
+        for i in world.instances_of(episode.object_category):
+            self._target_geoms[scene.instance_geoms[i]] = True
         if agent_collides(world.scene, *self.position, self.heading, self.z):
             log.warning("episode %s: start pose collides with the scene", episode.episode_id)
         obs = self._observe()
@@ -270,9 +280,13 @@ class ObjectNavEnv(gym.Env):
         if self.render_sensors:
             full, low = 1, c.privileged_semantic_scale
             scales = {low} | ({full} if self.semantic_needed else set())
-            rgb, depth, sems = self._renderer.render_views(scales, self.pitch)
+            # the privileged pass only counts goal-category pixels: it draws only what can
+            # affect them, and nothing when no such geom can be in view (culling.py)
+            targets = {low: self._target_geoms} if self.cull_privileged else None
+            rgb, depth, sems = self._renderer.render_views(scales, self.pitch, targets)
             semantic = sems.get(full)
-            self._privileged_ids = sems[low]
+            self._privileged_ids = sems.get(low)
+            self.privileged_passes[self._privileged_ids is None] += 1
         else:
             rgb = np.zeros((c.height, c.width, 3), np.uint8)
             depth = np.zeros((c.height, c.width), np.float32)
@@ -313,18 +327,20 @@ class ObjectNavEnv(gym.Env):
         """The storey the agent is on (on stairs: the nearer end)."""
         return self.world.storey_of(self.z)
 
-    def _visible_pixels(self) -> dict[str, int]:
-        """Category -> pixels of this frame, from the privileged pass."""
+    def _target_pixels(self) -> int:
+        """Goal-category pixels of this frame (full-resolution units), from the privileged
+        pass; 0 when it was skipped (no goal-category geom could be in view) or not run."""
         if self._privileged_ids is None:
-            return {}
-        return visible_pixels(
+            return 0
+        visible = visible_pixels(
             self._privileged_ids,
             self.config.privileged_semantic_scale,
             self.world.scene.instance_category,
         )
+        return int(visible.get(self.episode.object_category, 0))
 
     def _info(self, obs: dict[str, Any], distance: float | None = None) -> dict[str, Any]:
-        visible = self._visible_pixels()
+        target = self._target_pixels()
         if distance is None:
             distance = self._distance_to_goal()
         info = {
@@ -337,8 +353,8 @@ class ObjectNavEnv(gym.Env):
             "heading": float(self.heading),
             "collided": bool(self.collided),
             "distance_to_goal": distance,
-            "target_pixels": int(visible.get(self.episode.object_category, 0)),
-            "visible_pixels": visible,
+            "target_pixels": target,
+            "visible_pixels": {self.episode.object_category: target} if target else {},
             "num_steps": int(self.num_steps),
             "episode_id": self.episode.episode_id,
         }

@@ -14,17 +14,24 @@ before the first read, so the GPU (llvmpipe on a CPU) is waited for once per fra
 colours index the visual scene's geoms, which map to MuJoCo geom ids and from there to
 instance ids (-1 for structure and background). The camera may be pitched (LOOK_UP /
 LOOK_DOWN) about its right axis.
+
+A pass may count only some target geoms (the privileged pass counts the goal category's
+pixels): it then draws, from a second visual scene, only the targets that may be in view and
+the geoms that may hide them, and is skipped when no target can be in view (culling.py); its
+image holds the targets' instance ids and -1 elsewhere, exactly as a pass drawing everything
+would give for those pixels.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 import numpy as np
 
 from objnav_mj.gl import acquire_gl_context, release_gl_context
 from objnav_mj.mj import mujoco
+from objnav_mj.sim.culling import Camera, camera_coords, geom_boxes, relevant_geoms
 from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
 
 
@@ -46,6 +53,9 @@ class EgoRenderer:
         self._scene: SimScene | None = None
         self._ctx: mujoco.MjrContext | None = None
         self._vscn: mujoco.MjvScene | None = None
+        self._vscn_target: mujoco.MjvScene | None = None  # the culled scene of targeted passes
+        self._boxes = np.zeros((0, 8, 3))  # every geom's bounding box (world corners)
+        self._unbounded = np.zeros(0, dtype=bool)  # geoms with no fixed box: always drawn
         self._opt = mujoco.MjvOption()
         self._opt.geomgroup[AGENT_GEOM_GROUP] = 0
         self._pert = mujoco.MjvPerturb()
@@ -79,14 +89,23 @@ class EgoRenderer:
         self._ctx = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._ctx)
         self._vscn = mujoco.MjvScene(model, maxgeom=max(1000, 2 * model.ngeom + 100))
-        for flag in (
-            mujoco.mjtRndFlag.mjRND_SHADOW,
-            mujoco.mjtRndFlag.mjRND_REFLECTION,
-            mujoco.mjtRndFlag.mjRND_SKYBOX,
-            mujoco.mjtRndFlag.mjRND_FOG,
-            mujoco.mjtRndFlag.mjRND_HAZE,
-        ):
-            self._vscn.flags[flag] = 0
+        self._vscn_target = mujoco.MjvScene(model, maxgeom=max(1000, 2 * model.ngeom + 100))
+        for vscn in (self._vscn, self._vscn_target):
+            for flag in (
+                mujoco.mjtRndFlag.mjRND_SHADOW,
+                mujoco.mjtRndFlag.mjRND_REFLECTION,
+                mujoco.mjtRndFlag.mjRND_SKYBOX,
+                mujoco.mjtRndFlag.mjRND_FOG,
+                mujoco.mjtRndFlag.mjRND_HAZE,
+            ):
+                vscn.flags[flag] = 0
+        self._vscn_target.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+        self._vscn_target.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+        # geoms of bodies welded to the world never move (only the agent does): box them once
+        self._boxes = geom_boxes(scene.model, scene.data, range(model.ngeom))
+        static = model.body_weldid[model.geom_bodyid] == 0
+        plane = model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
+        self._unbounded = ~static | plane | ~np.isfinite(self._boxes).all(axis=(1, 2))
         self._cam.fixedcamid = scene.agent_camera
         extent = model.stat.extent
         self._near = float(model.vis.map.znear * extent)
@@ -94,33 +113,42 @@ class EgoRenderer:
         self._scene = scene
         self._seg_ngeom = -1
 
-    def _update_segment_table(self) -> None:
-        """Map the IDCOLOR value (visual-scene geom index + 1) to instance id, padded so that
-        every value of the colour channels in use is a valid index (no clipping per frame)."""
-        vscn, scene = self._vscn, self._scene
+    def _segment_table(
+        self, vscn: mujoco.MjvScene, only: np.ndarray | None = None
+    ) -> tuple[np.ndarray, int]:
+        """(table, channels): the IDCOLOR value (visual-scene geom index + 1) -> instance id
+        (-1 for geoms outside the `only` mask), padded so that every value of the colour
+        channels in use is a valid index (no clipping per frame)."""
+        scene = self._scene
         n = vscn.ngeom
-        if self._seg_ngeom == n:
-            return
-        self._seg_channels = 1 if n + 1 <= 256 else 2 if n + 1 <= 65536 else 3
-        table = np.full(
-            256 ** min(self._seg_channels, 2) if self._seg_channels < 3 else n + 1,
-            -1,
-            dtype=np.int32,
-        )
+        channels = 1 if n + 1 <= 256 else 2 if n + 1 <= 65536 else 3
+        table = np.full(256 ** min(channels, 2) if channels < 3 else n + 1, -1, dtype=np.int32)
         geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
         for i in range(n):
             vg = vscn.geoms[i]
             if vg.objtype == geom_type and 0 <= vg.objid < len(scene.geom_instance):
-                table[vg.segid + 1] = scene.geom_instance[vg.objid]
-        self._segid_to_instance = table
+                if only is None or only[vg.objid]:
+                    table[vg.segid + 1] = scene.geom_instance[vg.objid]
+        return table, channels
+
+    def _update_segment_table(self) -> None:
+        """The main visual scene's table, rebuilt only when its geom count changes."""
+        n = self._vscn.ngeom
+        if self._seg_ngeom == n:
+            return
+        self._segid_to_instance, self._seg_channels = self._segment_table(self._vscn)
         self._seg_ngeom = n
 
-    def _decode_segments(self, seg: np.ndarray) -> np.ndarray:
-        """IDCOLOR pixels -> instance ids, reading only the colour channels the scene needs."""
-        table = self._segid_to_instance
-        if self._seg_channels == 1:
+    def _decode_segments(
+        self, seg: np.ndarray, table: np.ndarray | None = None, channels: int = 0
+    ) -> np.ndarray:
+        """IDCOLOR pixels -> instance ids, reading only the colour channels the scene needs
+        (the main scene's table unless another is given)."""
+        if table is None:
+            table, channels = self._segid_to_instance, self._seg_channels
+        if channels == 1:
             return table[seg[..., 0]]
-        if self._seg_channels == 2:
+        if channels == 2:
             segid = seg[..., 1].astype(np.uint16)
             segid <<= 8
             segid |= seg[..., 0]
@@ -138,11 +166,17 @@ class EgoRenderer:
         return rgb, depth, sems.get(1)
 
     def render_views(
-        self, semantic_scales: Iterable[int] = (), pitch: float = 0.0
+        self,
+        semantic_scales: Iterable[int] = (),
+        pitch: float = 0.0,
+        targets: Mapping[int, np.ndarray] | None = None,
     ) -> tuple[np.ndarray, np.ndarray, dict[int, np.ndarray]]:
         """RGB, depth and one instance-id image per requested scale (H/s x W/s each).
 
-        `pitch` (radians, positive looks up) tilts the camera about its right axis.
+        `pitch` (radians, positive looks up) tilts the camera about its right axis. `targets`
+        maps a requested scale to a boolean mask over the model's geoms: that pass shows only
+        those geoms' instance ids (-1 elsewhere), drawing only what can affect them, and is
+        left out of the result when none of them can be in view.
         """
         if self._scene is None:
             raise RuntimeError("EgoRenderer.render called before set_scene")
@@ -164,14 +198,24 @@ class EgoRenderer:
         vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
         mujoco.mjr_render(self._rect, vscn, ctx)
         scales = sorted(set(semantic_scales))
-        if scales:
+        targets = targets or {}
+        # scale -> (visual scene, segment table, channels) of the passes that are drawn
+        passes: dict[int, tuple[mujoco.MjvScene, np.ndarray | None, int]] = {}
+        for scale in scales:
+            if scale not in targets:
+                passes[scale] = (vscn, None, 0)
+                continue
+            culled = self._target_scene(targets[scale], pitch)
+            if culled is not None:
+                passes[scale] = culled
+        if passes:
             self._update_segment_table()
             vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
             vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
-            for scale in scales:
+            for scale, (view_scene, _, _) in passes.items():
                 rect, buf, overlaps = self._segment_view(scale)
                 if not overlaps:
-                    mujoco.mjr_render(rect, vscn, ctx)
+                    mujoco.mjr_render(rect, view_scene, ctx)
         mujoco.mjr_readPixels(self._rgb, self._depth, self._rect, ctx)
         rgb = self._rgb[::-1].copy()
         near, far = self._near, self._far
@@ -181,15 +225,75 @@ class EgoRenderer:
         np.divide(np.float32(near), depth, out=depth)
         depth[(depth < self.min_depth) | (depth > self.max_depth)] = 0.0
         sems: dict[int, np.ndarray] = {}
-        for scale in scales:
+        for scale, (view_scene, table, channels) in passes.items():
             rect, buf, overlaps = self._segment_view(scale)
             if overlaps:
-                mujoco.mjr_render(rect, vscn, ctx)
+                mujoco.mjr_render(rect, view_scene, ctx)
             mujoco.mjr_readPixels(buf, None, rect, ctx)
-            sems[scale] = self._decode_segments(buf[::-1])
+            sems[scale] = self._decode_segments(buf[::-1], table, channels)
         vscn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
         vscn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
         return rgb, depth, sems
+
+    def camera(self) -> Camera | None:
+        """The camera of the last `render_views` (pitch included) as mjr_render draws with it,
+        or None when it is not a plain centred perspective camera (then nothing is culled)."""
+        cams = self._vscn.camera
+        c0, c1 = cams[0], cams[1]
+        if any(c.orthographic or c.frustum_width or c.frustum_center for c in (c0, c1)) or (
+            c0.frustum_bottom != -c0.frustum_top
+        ):
+            return None
+        # mono rendering draws from the average of the two stereo cameras
+        pos = (np.asarray(c0.pos, np.float64) + np.asarray(c1.pos, np.float64)) / 2.0
+        forward = np.asarray(c0.forward, np.float64) + np.asarray(c1.forward, np.float64)
+        forward /= np.linalg.norm(forward)
+        up = np.asarray(c0.up, np.float64) + np.asarray(c1.up, np.float64)
+        up -= forward * float(up @ forward)
+        up /= np.linalg.norm(up)
+        tan_y = float(c0.frustum_top) / float(c0.frustum_near)
+        return Camera(
+            pos,
+            forward,
+            up,
+            float(c0.frustum_near),
+            float(c0.frustum_far),
+            tan_y * self.width / self.height,
+            tan_y,
+        )
+
+    def _target_scene(
+        self, targets: np.ndarray, pitch: float
+    ) -> tuple[mujoco.MjvScene, np.ndarray, int] | None:
+        """(visual scene, table, channels) of a pass counting only `targets` (a geom mask):
+        the second visual scene holding only the geoms that can affect their pixels, or None
+        when none of them can be in view (culling.py)."""
+        scene = self._scene
+        model = scene.model
+        cam = self.camera()
+        keep = np.ones(model.ngeom, dtype=bool)
+        if cam is not None:
+            keep = relevant_geoms(camera_coords(self._boxes, cam), targets, self._unbounded, cam)
+            if keep is None:
+                return None
+        groups = model.geom_group
+        saved = groups.copy()
+        groups[~keep] = AGENT_GEOM_GROUP  # hidden by this renderer's options
+        try:
+            mujoco.mjv_updateScene(
+                model,
+                scene.data,
+                self._opt,
+                self._pert,
+                self._cam,
+                mujoco.mjtCatBit.mjCAT_ALL,
+                self._vscn_target,
+            )
+        finally:
+            groups[:] = saved
+        if pitch:
+            self._pitch_camera(pitch, self._vscn_target)
+        return (self._vscn_target, *self._segment_table(self._vscn_target, targets))
 
     def _segment_view(self, scale: int) -> tuple[mujoco.MjrRect, np.ndarray, bool]:
         """Viewport, pixel buffer and overlap flag of a 1/scale semantic pass: full resolution
@@ -211,11 +315,11 @@ class EgoRenderer:
             self._segment_views[scale] = view
         return view
 
-    def _pitch_camera(self, pitch: float) -> None:
+    def _pitch_camera(self, pitch: float, vscn: mujoco.MjvScene | None = None) -> None:
         """Rotate both GL cameras' forward/up vectors about their right axis by `pitch`."""
         c, s = math.cos(pitch), math.sin(pitch)
         for k in range(2):
-            cam = self._vscn.camera[k]
+            cam = (vscn or self._vscn).camera[k]
             fwd, up = np.array(cam.forward), np.array(cam.up)
             cam.forward[:] = c * fwd + s * up
             cam.up[:] = c * up - s * fwd
@@ -229,6 +333,6 @@ class EgoRenderer:
             self._ctx.free()
             self._ctx = None
         self._scene = None
-        self._vscn = None
+        self._vscn = self._vscn_target = None
         self._gl = None
         release_gl_context()

@@ -68,8 +68,13 @@ def test_semantic_ids_and_category_table(env, byo_episodes):
     assert -1 in ids  # walls, floor: no instance
     table = env.agent_observation(obs).semantic_categories
     assert table[1] == "chair" and table[4] == "tv_monitor"
-    info = env._info(obs)
     exact = int((obs["semantic"] == 1).sum()) + int((obs["semantic"] == 7).sum())
-    # the info figures come from the 1/8-resolution privileged pass (exact at scale 1:
-    # tests/sim/test_sim_semantic_on_demand.py)
-    assert info["visible_pixels"]["chair"] == pytest.approx(exact, rel=0.15)
+    # the info figures count the goal category, from the 1/8-resolution privileged pass
+    # (exact at scale 1: tests/sim/test_sim_semantic_on_demand.py)
+    assert list(env._info(obs)["visible_pixels"]) == ["tv_monitor"]  # this episode's goal
+    chair = next(e for e in byo_episodes if e.object_category == "chair")
+    obs = _look(env, chair, 3.0, 2.0, math.atan2(1.2, -2.0))
+    info = env._info(obs)
+    assert list(info["visible_pixels"]) == ["chair"]
+    assert info["visible_pixels"]["chair"] == info["target_pixels"]
+    assert info["target_pixels"] == pytest.approx(exact, rel=0.15)

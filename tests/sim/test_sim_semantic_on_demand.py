@@ -16,6 +16,11 @@ HERE = Path(__file__).parent
 CHAIR_VIEW = (3.0, 2.0, math.atan2(1.2, -2.0))  # from (3, 2) towards the first chair
 
 
+def _chair_episode(episodes):
+    """The privileged figures count the goal category: an episode looking for a chair."""
+    return next(e for e in episodes if e.object_category == "chair")
+
+
 def _look(env, ep, x, y, heading):
     env.reset(options={"episode": ep})
     env.position = np.array([x, y])
@@ -27,11 +32,12 @@ def _look(env, ep, x, y, heading):
 def test_semantic_rendered_only_when_needed(env, byo_episodes):
     try:
         env.semantic_needed = False
-        obs, info = _look(env, byo_episodes[0], *CHAIR_VIEW)
+        obs, info = _look(env, _chair_episode(byo_episodes), *CHAIR_VIEW)
         assert (obs["semantic"] == -1).all() and env.observation_space.contains(obs)
         assert info["visible_pixels"]["chair"] > 0  # the privileged pass still ran
+        assert info["target_pixels"] == info["visible_pixels"]["chair"]
         env.semantic_needed = True
-        obs_full, info_full = _look(env, byo_episodes[0], *CHAIR_VIEW)
+        obs_full, info_full = _look(env, _chair_episode(byo_episodes), *CHAIR_VIEW)
         assert (obs_full["semantic"] == 1).sum() > 0
         # the info figures do not depend on whether the observation carried the image
         assert info_full["visible_pixels"] == info["visible_pixels"]
@@ -43,7 +49,7 @@ def test_semantic_rendered_only_when_needed(env, byo_episodes):
 def test_scale_one_gives_exact_counts(byo_episodes):
     env = ObjectNavEnv(SimConfig(privileged_semantic_scale=1), scenes_root=HERE)
     try:
-        obs, info = _look(env, byo_episodes[0], *CHAIR_VIEW)
+        obs, info = _look(env, _chair_episode(byo_episodes), *CHAIR_VIEW)
         sem = obs["semantic"]
         assert info["visible_pixels"]["chair"] == int(np.isin(sem, [1, 7]).sum())
     finally:
