@@ -8,11 +8,14 @@ interleaved in rounds so that a busy machine slows every figure alike:
 
 - renderer only, RGB+depth: the ceiling (one colour pass and one read, nothing else);
 - env.step, default pipeline: what a run with an RGB-D detector costs (RGB+depth plus the
-  low-resolution privileged semantic pass for the info figures, collisions, geodesics, info);
+  low-resolution privileged semantic pass for the info figures, which draws only what can
+  affect the goal's pixels and nothing when no goal geom can be in view; collisions,
+  geodesics, info);
 - env.step, semantic consumer: the same with the full-resolution semantic image the `gt` /
   `gt_noisy` detectors read;
 - renderer only, RGB+depth+full semantic: the old every-step cost;
-- renderer only, RGB+depth+privileged semantic: the default pipeline's rendering alone.
+- renderer only, RGB+depth+privileged semantic: a privileged pass drawing everything, every
+  frame (what the default pipeline paid before culling).
 
 The scene is a generated house (seed 9000, written to a temporary directory) or `--scene`.
 Figures are per CPU second of the child (llvmpipe's threads included; on one core this is the
@@ -70,15 +73,15 @@ def measure(scene: Path | None, frames: int, width: int, height: int, rounds: in
         # every pipeline sees the same views: the poses of one pass of `actions`
         env.reset(options={"episode": episode})
         renderer = env._renderer
-        poses = [(*env.step(int(a))[4]["position"][:2], env.heading) for a in actions]
+        poses = [(*env.step(int(a))[4]["position"], env.heading) for a in actions]
 
         def steps(semantic: bool) -> None:
             for a in actions:
                 env.step(int(a))
 
         def renders(scales: tuple[int, ...]) -> None:
-            for x, y, heading in poses:
-                env.world.scene.set_agent_pose(x, y, heading)
+            for x, y, z, heading in poses:
+                env.world.scene.set_agent_pose(x, y, heading, z)
                 renderer.render_views(scales)
 
         jobs = {
@@ -92,20 +95,27 @@ def measure(scene: Path | None, frames: int, width: int, height: int, rounds: in
             env.reset(options={"episode": episode})
             job()
         totals = {label: [0, 0.0, 0.0] for label in jobs}
+        passes = [0, 0]  # privileged passes of the default pipeline: drawn, skipped
         for _ in range(rounds):
             for label, job in jobs.items():
                 env.semantic_needed = label == WITH_SEMANTIC
                 env.reset(options={"episode": episode})  # not timed: one pass from the start
+                before = list(env.privileged_passes)
                 w0, c0 = time.perf_counter(), time.process_time()
                 job()
                 t = totals[label]
                 t[0] += per_round
                 t[1] += time.perf_counter() - w0
                 t[2] += time.process_time() - c0
+                if label == DEFAULT:
+                    now = env.privileged_passes
+                    passes = [passes[k] + now[k] - before[k] for k in range(2)]
         facts = {
             "scene": scene.name,
             "ngeom": int(env.world.scene.model.ngeom),
             "privileged_scale": env.config.privileged_semantic_scale,
+            "privileged_drawn": passes[0] / max(sum(passes), 1),
+            "goal": episode.object_category,
         }
         env.close()
     return {"timings": totals, **facts}
@@ -130,7 +140,9 @@ def _report(backend: str, result: dict) -> None:
     t = result["timings"]
     print(
         f"\n[{backend}] {result['scene']} ({result['ngeom']} geoms), "
-        f"privileged semantic at 1/{result['privileged_scale']} resolution"
+        f"privileged semantic at 1/{result['privileged_scale']} resolution; goal "
+        f"{result['goal']}, privileged pass drawn in {100 * result['privileged_drawn']:.0f}% of "
+        "the default pipeline's steps"
     )
     print(f"{'':48s} {'per CPU s':>10s} {'per wall s':>11s} {'vs ceiling':>11s}")
     ceiling = t[CEILING][0] / t[CEILING][2]

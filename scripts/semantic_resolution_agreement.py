@@ -4,11 +4,13 @@
     python scripts/semantic_resolution_agreement.py --run runs/val-full-prior   # reuse a run
 
 The runner's privileged figures (`target_pixels`, `visible_pixels`) come from a semantic pass
-at 1/`sim.privileged_semantic_scale` resolution, counts scaled back to full-resolution pixels.
-This replays every episode of a run (its step files: one pose per step), renders the semantic
-image at full resolution and at 1/scale at each pose, reclassifies the episode with each, and
-prints how often the failure tag and `target_seen` agree. Without --run it first runs the
-split (into a temporary directory) with the given agent.
+at 1/`sim.privileged_semantic_scale` resolution, counts scaled back to full-resolution pixels,
+drawing only the geoms that can affect the goal's pixels (none when no goal geom can be in
+view). This replays every episode of a run (its step files: one pose per step), renders the
+whole semantic image at full resolution and at 1/scale at each pose, reclassifies the episode
+with each, and prints how often the failure tag and `target_seen` agree, and whether the run's
+recorded (culled) figures equal the whole 1/scale pass's in every frame. Without --run it
+first runs the split (into a temporary directory) with the given agent.
 """
 
 from __future__ import annotations
@@ -41,14 +43,17 @@ def _tags(env: Any, config: Any, payload: dict, scale: int) -> dict[Any, Any]:  
     env.reset(options={"episode": episode})
     scene = env.world.scene
     infos = {1: [], scale: []}
+    recorded_equal = 0
     for info in payload["infos"]:
-        x, y = info["position"][:2]
-        scene.set_agent_pose(float(x), float(y), float(info["heading"]))
-        _, _, sems = env._renderer.render_views((1, scale))
+        x, y, z = info["position"][:3]
+        scene.set_agent_pose(float(x), float(y), float(info["heading"]), float(z))
+        pitch = float(info.get("camera_pitch", 0.0))
+        _, _, sems = env._renderer.render_views((1, scale), pitch)
         for s in (1, scale):
             visible = visible_pixels(sems[s], s, scene.instance_category)
             target = int(visible.get(episode.object_category, 0))
             infos[s].append({**info, "target_pixels": target, "visible_pixels": visible})
+        recorded_equal += infos[scale][-1]["target_pixels"] == info["target_pixels"]
     truth = ground_truth(env, episode, payload["infos"][-1]["position"])
     pixels = config.sim.width * config.sim.height
     need = config.failures.seen_fraction * pixels
@@ -63,6 +68,7 @@ def _tags(env: Any, config: Any, payload: dict, scale: int) -> dict[Any, Any]:  
         for a, b in zip(infos[1], infos[scale], strict=True)
     ]
     out["need"] = need
+    out["recorded_equal"] = recorded_equal
     return out
 
 
@@ -90,10 +96,12 @@ def main() -> None:
         tag_agree = seen_agree = total = 0
         frames = []
         need = 0.0
+        recorded_equal = 0
         for record in sorted(read_records(run_dir), key=lambda r: r["episode_id"]):
             result = _tags(env, config, read_step_file(run_dir, record["episode_id"]), scale)
             full, low = result[1], result[scale]
             frames += result["frames"]
+            recorded_equal += result["recorded_equal"]
             need = result["need"]
             total += 1
             tag_agree += full[0] == low[0]
@@ -106,6 +114,12 @@ def main() -> None:
     print(f"target_seen agrees:  {seen_agree}/{total} ({100.0 * seen_agree / max(total, 1):.1f}%)")
     for (full, low), n in pairs.most_common():
         print(f"  {n} x full={full} low={low}")
+    same_scale = scale == config.sim.privileged_semantic_scale
+    if same_scale:
+        print(
+            f"recorded (culled) target_pixels equal the whole 1/{scale} pass: "
+            f"{recorded_equal}/{len(frames)} frames"
+        )
     seen_frames = sum((a >= need) != (b >= need) for a, b in frames)
     with_target = [(a, b) for a, b in frames if a > 0]
     err = sum(abs(b - a) / a for a, b in with_target) / max(len(with_target), 1)
