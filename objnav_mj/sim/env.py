@@ -9,8 +9,9 @@ privileged ground truth for the runner and metrics, never for the agent.
 
 Rendering is the cost of a step, so only what is used is rendered: the full-resolution
 semantic image only when `semantic_needed` (default `config.semantic`; the runner sets it each
-step from the agent's `needs_semantic`), and the privileged info figures from a semantic pass
-at 1/`privileged_semantic_scale` resolution.
+step from the agent's `needs_semantic`), and the privileged info figures (the goal category's
+pixels) from a semantic pass at 1/`privileged_semantic_scale` resolution that draws only the
+geoms that can change them, and nothing when no goal geom can be in view (culling.py).
 
 Built with no arguments (`gym.make("objnav_mj/ObjectNav-v0")`) it evaluates the `val` split;
 `reset()` without an episode option takes the next episode of a seeded permutation of the
