@@ -53,8 +53,12 @@ def geom_boxes(model: mujoco.MjModel, data: mujoco.MjData, geoms: range | list[i
 
 def camera_coords(boxes: np.ndarray, cam: Camera) -> np.ndarray:
     """(n, 8, 3) corners in camera coordinates: x right, y up, z depth along `forward`."""
-    right = np.cross(cam.forward, cam.up)
-    return (boxes - cam.position) @ np.stack([right, cam.up, cam.forward], axis=1)
+    (fx, fy, fz), (ux, uy, uz) = cam.forward, cam.up
+    right = (fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux)  # forward x up
+    axes = np.array([right, cam.up, cam.forward]).T
+    out = boxes.reshape(-1, 3) @ axes
+    out -= cam.position @ axes
+    return out.reshape(boxes.shape)
 
 
 def in_view(xyz: np.ndarray, cam: Camera) -> np.ndarray:

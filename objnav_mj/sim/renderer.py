@@ -31,7 +31,7 @@ import numpy as np
 
 from objnav_mj.gl import acquire_gl_context, release_gl_context
 from objnav_mj.mj import mujoco
-from objnav_mj.sim.culling import Camera, camera_coords, geom_boxes, relevant_geoms
+from objnav_mj.sim.culling import Camera, camera_coords, geom_boxes, in_view, relevant_geoms
 from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
 
 
@@ -245,12 +245,12 @@ class EgoRenderer:
         ):
             return None
         # mono rendering draws from the average of the two stereo cameras
-        pos = (np.asarray(c0.pos, np.float64) + np.asarray(c1.pos, np.float64)) / 2.0
-        forward = np.asarray(c0.forward, np.float64) + np.asarray(c1.forward, np.float64)
-        forward /= np.linalg.norm(forward)
-        up = np.asarray(c0.up, np.float64) + np.asarray(c1.up, np.float64)
+        pos = (c0.pos.astype(np.float64) + c1.pos) / 2.0
+        forward = c0.forward.astype(np.float64) + c1.forward
+        forward /= math.sqrt(forward @ forward)
+        up = c0.up.astype(np.float64) + c1.up
         up -= forward * float(up @ forward)
-        up /= np.linalg.norm(up)
+        up /= math.sqrt(up @ up)
         tan_y = float(c0.frustum_top) / float(c0.frustum_near)
         return Camera(
             pos,
@@ -273,6 +273,13 @@ class EgoRenderer:
         cam = self.camera()
         keep = np.ones(model.ngeom, dtype=bool)
         if cam is not None:
+            # most frames show no target: test their few boxes before boxing every geom
+            mine = np.flatnonzero(targets)
+            if not (
+                self._unbounded[mine].any()
+                or in_view(camera_coords(self._boxes[mine], cam), cam).any()
+            ):
+                return None
             keep = relevant_geoms(camera_coords(self._boxes, cam), targets, self._unbounded, cam)
             if keep is None:
                 return None
