@@ -283,7 +283,9 @@ class ObjectNavEnv(gym.Env):
             scales = {low} | ({full} if self.semantic_needed else set())
             # the privileged pass only counts goal-category pixels: it draws only what can
             # affect them, and nothing when no such geom can be in view (culling.py)
-            targets = {low: self._target_geoms} if self.cull_privileged else None
+            targets = None
+            if self.cull_privileged and not (low == full and self.semantic_needed):
+                targets = {low: self._target_geoms}  # (at scale 1 the observation's is whole)
             rgb, depth, sems = self._renderer.render_views(scales, self.pitch, targets)
             semantic = sems.get(full)
             self._privileged_ids = sems.get(low)

@@ -52,6 +52,9 @@ def test_scale_one_gives_exact_counts(byo_episodes):
         obs, info = _look(env, _chair_episode(byo_episodes), *CHAIR_VIEW)
         sem = obs["semantic"]
         assert info["visible_pixels"]["chair"] == int(np.isin(sem, [1, 7]).sum())
+        assert 4 in sem  # the observation is whole: the tv beside the chair is in it too
+        env.semantic_needed = False  # the privileged pass alone counts the same
+        assert env._info(env._observe())["target_pixels"] == info["target_pixels"]
     finally:
         env.close()
 
