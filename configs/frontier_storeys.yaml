@@ -1,7 +1,9 @@
-# The nearest-frontier baseline with the same storey awareness as full_storeys, so the
-# paired full - frontier difference on two-storey houses compares exploration only.
-# Run with the 3-D GPS of Benchmark v2: add the override sim.gps_dimensionality=3 (with a
-# 2-D GPS the agent cannot tell storeys apart and keeps one map).
+# The nearest-frontier baseline with the same storey awareness and sensors as full_storeys
+# (3-D GPS), so the paired full - frontier difference on two-storey houses compares
+# exploration only.
+# The 3-D GPS is set here (sim.gps_dimensionality: 3); no override is needed.
+sim:
+  gps_dimensionality: 3
 agent:
   variant: frontier
   storey_awareness: true

@@ -1,7 +1,8 @@
 # The full agent on two-storey houses with the 3-D GPS (x, y and z): one map per storey,
 # stairs from depth, unexplored stairs as frontiers (docs/agent.md, Storeys).
-# Run with the 3-D GPS of Benchmark v2: add the override sim.gps_dimensionality=3 (with a
-# 2-D GPS the agent cannot tell storeys apart and keeps one map).
+# The 3-D GPS is set here (sim.gps_dimensionality: 3); no override is needed.
+sim:
+  gps_dimensionality: 3
 agent:
   variant: full
   storey_awareness: true

@@ -236,6 +236,35 @@ class AgentConfig(BaseModel):
     stair_max_height_m: float = Field(
         1.5, gt=0, description="points higher than this above the agent's feet are ignored"
     )
+    drop_floor_tol_m: float = Field(
+        0.05, gt=0, description="floor points are within this height of the agent's floor"
+    )
+    drop_max_m: float = Field(
+        4.0,
+        gt=0,
+        description="a floor ending in out-of-range depth nearer than this is a drop (the "
+        "top of a flight down); the open floor ends at the depth range",
+    )
+    drop_min_columns: int = Field(
+        3, ge=1, description="image columns (strided) that must see a drop in one frame"
+    )
+    drop_mark_m: float = Field(
+        0.6, gt=0, description="depth of the strip past a drop edge marked as stairs down"
+    )
+    stair_commit: bool = Field(
+        True,
+        description="once on a flight towards a storey not visited yet, walk it to its end "
+        "along the flight's axis (treads going down are below the camera's view)",
+    )
+    stair_commit_m: float = Field(
+        0.1, gt=0, description="feet this far off a storey's floor: the agent is on a flight"
+    )
+    stair_commit_lookahead_m: float = Field(
+        0.6, gt=0, description="pure-pursuit look-ahead along the flight's axis"
+    )
+    stair_commit_max_steps: int = Field(
+        80, ge=1, description="a flight not finished in this many steps is abandoned"
+    )
     # random variant
     random_turn_prob: float = Field(0.1, ge=0, le=1)
     random_turn_steps: int = Field(

@@ -21,11 +21,13 @@ import numpy as np
 
 from objnav_mj.agent.config import AgentConfigError
 from objnav_mj.agent.frontiers import Frontier
+from objnav_mj.agent.geometry import dominant_orientation
 from objnav_mj.agent.mapping import STAIRS_DOWN, STAIRS_UP
 from objnav_mj.agent.modes import Decision, Mode, Reason
 from objnav_mj.agent.planner import (
     PlanGrid,
     bearing_error,
+    next_action,
     find_frontiers,
     pooled_any,
     pooled_values,
@@ -62,6 +64,7 @@ class FrontierExploration(ExplorationStrategy):
     def __init__(self, state: EpisodeState) -> None:
         super().__init__(state)
         self.patrol_xy: tuple[float, float] | None = None
+        self.flight = FlightWalk(state)
 
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         """Set each frontier's `value` (higher = more promising); default: all equal."""
@@ -73,6 +76,10 @@ class FrontierExploration(ExplorationStrategy):
         reached = nav.waypoint is not None and math.dist(gps, nav.waypoint) < cfg.waypoint_reached_m
         if reached:
             nav.blacklist.append(nav.waypoint)
+        if cfg.stair_commit:
+            action = self.flight.act(gps, heading, blocked)
+            if action is not None:
+                return _explore(action, Reason.STAIRS)
         if st.memory.lead_xy is not None:
             decision = self._follow_lead(gps, heading)
             if decision is not None:
@@ -194,6 +201,129 @@ class FrontierExploration(ExplorationStrategy):
     def _drop_lead(self, blacklist: bool) -> None:
         self.state.memory.drop_lead(blacklist)
         self.state.navigator.drop()
+
+
+class FlightWalk:
+    """Walk a flight of stairs to its end once on it, towards a storey not visited yet.
+
+    Going down, the treads ahead are below the camera's lowest ray (a flight's slope is about
+    the camera's), so the map ahead stays unknown and the planner has nothing to plan on; going
+    up, a flight entered at an angle has treads the map still holds as obstacles. Once the
+    feet leave the storey's floor by `stair_commit_m`, the agent follows a straight line along
+    the flight's axis (pure pursuit) until its feet are on a floor again: the flights of the
+    houses are straight. The axis is the wall direction (walls meet at right angles) nearest
+    the heading it stepped on with; the line runs through the stair cells beside it. A blocked
+    step moves the line 0.1 m away from the side the agent is on.
+    """
+
+    def __init__(self, state: EpisodeState) -> None:
+        self.state = state
+        self.origin: np.ndarray | None = None
+        self.axis: np.ndarray | None = None
+        self.steps = 0
+        self.cooldown_until = -1
+
+    @property
+    def active(self) -> bool:
+        """Whether the agent is walking a flight."""
+        return self.axis is not None
+
+    def act(self, gps: np.ndarray, heading: float, blocked: bool) -> Action | None:
+        """The next step along the flight, or None when not walking one."""
+        st = self.state
+        cfg = st.config
+        on_flight = abs(st.standing) > cfg.stair_commit_m
+        if self.axis is None:
+            if not on_flight or st.step < self.cooldown_until:
+                return None
+            towards = st.storey + (1 if st.standing > 0 else -1)
+            if towards in st.visited_storeys:
+                return None
+            self._start(gps, heading, STAIRS_UP if st.standing > 0 else STAIRS_DOWN)
+        elif not on_flight or self.steps >= cfg.stair_commit_max_steps:
+            if on_flight:  # abandoned: let the planner try something else for a while
+                self.cooldown_until = st.step + cfg.stair_commit_max_steps // 2
+            self.stop()
+            return None
+        self.steps += 1
+        assert self.origin is not None and self.axis is not None
+        normal = np.array([-self.axis[1], self.axis[0]])
+        rel = gps - self.origin
+        if blocked:  # against a side: move the line away from it
+            side = float(rel @ normal)
+            if abs(side) < 0.02:
+                side = float(bearing_error(tuple(self.origin + self.axis), gps, heading))
+            self.origin = self.origin - 0.1 * np.sign(side) * normal
+            rel = gps - self.origin
+        s = float(rel @ self.axis)
+        ahead = self.origin + np.outer(
+            s + np.array([0.0, cfg.stair_commit_lookahead_m, 2 * cfg.stair_commit_lookahead_m]),
+            self.axis,
+        )
+        action, _ = next_action(ahead, gps, heading, cfg)
+        return action
+
+    def stop(self) -> None:
+        """Off the flight (or abandoned): the planner takes over again."""
+        self.origin, self.axis, self.steps = None, None, 0
+        self.state.navigator.drop()
+
+    def _start(self, gps: np.ndarray, heading: float, kind: int) -> None:
+        st = self.state
+        omap = st.map
+        f = omap.frame
+        r, c = (int(v) for v in f.to_cell(gps[0], gps[1]))
+        k = int(round(5.0 * f.cells_per_metre))
+        r0, c0 = max(r - k, 0), max(c - k, 0)
+        win = omap.obstacle[r0 : r + k + 1, c0 : c + k + 1]
+        rows, cols = np.nonzero(win)
+        x, y = f.to_xy(rows + r0, cols + c0)
+        phi = dominant_orientation(np.asarray(x, np.float64), np.asarray(y, np.float64))
+        angle = heading if phi is None else self._axis_angle(gps, heading, phi, kind)
+        axis = np.array([math.cos(angle), math.sin(angle)])
+        normal = np.array([-axis[1], axis[0]])
+        origin = np.asarray(gps, np.float64).copy()
+        k = int(round(2.0 * f.cells_per_metre))
+        r0, c0 = max(r - k, 0), max(c - k, 0)
+        rows, cols = np.nonzero(omap.stairs[r0 : r + k + 1, c0 : c + k + 1] == kind)
+        if rows.size:  # through the middle of the stair cells beside the agent
+            sx, sy = f.to_xy(rows + r0, cols + c0)
+            centre = np.array([float(np.mean(sx)), float(np.mean(sy))])
+            origin = origin + float((centre - origin) @ normal) * normal
+        self.origin, self.axis, self.steps = origin, axis, 0
+
+    def _axis_angle(self, gps: np.ndarray, heading: float, phi: float, kind: int) -> float:
+        """Of the four wall directions (all but the one behind the agent), the one with the
+        longest run of stair or unknown cells ahead, on lines up to 0.4 m either side of the
+        agent (it may stand at a flight's edge): up a flight its treads are mapped, down it
+        the stairwell is unknown; a side wall or the floor beside the flight ends a run early.
+        Ties go to the direction nearest the heading."""
+        omap = self.state.map
+        f = omap.frame
+        t = np.arange(0.1, 3.0, 0.05)
+        best, best_key = heading, (-1.0, 0.0)
+        for k in range(4):
+            angle = phi + k * math.pi / 2.0
+            ahead = (gps[0] + math.cos(angle), gps[1] + math.sin(angle))
+            off = abs(bearing_error(ahead, gps, heading))
+            if off > math.radians(135.0):
+                continue
+            c, s = math.cos(angle), math.sin(angle)
+            run = 0.0
+            for lateral in (-0.4, -0.2, 0.0, 0.2, 0.4):
+                x = gps[0] + t * c - lateral * s
+                y = gps[1] + t * s + lateral * c
+                rows, cols = f.to_cell(x, y)
+                inside = f.inside(rows, cols)
+                rows, cols = np.where(inside, rows, 0), np.where(inside, cols, 0)
+                stop = ~inside | (omap.obstacle[rows, cols] > 0)
+                floor = (omap.explored[rows, cols] > 0) & (omap.stairs[rows, cols] != kind)
+                stop |= floor & (t > 0.3)
+                run = max(run, float(t[np.argmax(stop)]) if stop.any() else float(t[-1]))
+            key = (run, -off)
+            if key > best_key:
+                best, best_key = angle, key
+        return best
 
 
 class NearestFrontier(FrontierExploration):

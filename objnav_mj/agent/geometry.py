@@ -95,3 +95,25 @@ def to_agent_frame(
     x = gps[0] + c * fwd - s * left
     y = gps[1] + s * fwd + c * left
     return x, y
+
+
+def dominant_orientation(x: np.ndarray, y: np.ndarray, bin_m: float = 0.1) -> float | None:
+    """The orientation (radians in [0, pi/2)) of a set of wall points: the rotation whose x and
+    y projections pile up in the fewest bins (straight walls meet at right angles in the
+    houses). None for fewer than 20 points. Cost: 37 histograms of the points."""
+    if x.size < 20:
+        return None
+
+    def score(phi: float) -> float:
+        c, s = math.cos(phi), math.sin(phi)
+        total = 0.0
+        for proj in (c * x + s * y, -s * x + c * y):
+            counts = np.bincount(np.floor((proj - proj.min()) / bin_m).astype(np.int64))
+            total += float((counts.astype(np.float64) ** 2).sum())
+        return total
+
+    coarse = np.radians(np.arange(0.0, 90.0, 3.0))
+    best = float(coarse[int(np.argmax([score(p) for p in coarse]))])
+    fine = best + np.radians(np.arange(-1.5, 1.51, 0.5))
+    best = float(fine[int(np.argmax([score(p) for p in fine]))])
+    return best % (math.pi / 2.0)

@@ -15,7 +15,7 @@ import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.geometry import GridFrame, camera_points, pixel_rays, to_agent_frame
-from objnav_mj.agent.stairs import classify_steps
+from objnav_mj.agent.stairs import classify_steps, floor_drops
 from objnav_mj.types import CameraIntrinsics
 
 
@@ -94,6 +94,13 @@ class ObstacleMap:
                 band &= ~on_stairs
                 self._mark_stairs(fwd, left, gps, heading, steps.up, STAIRS_UP)
                 self._mark_stairs(fwd, left, gps, heading, steps.down, STAIRS_DOWN)
+        drops = None
+        if cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
+            drops = floor_drops(fwd * scale[None, :], height - standing, valid, cfg)
+            if np.isfinite(drops).any():
+                self._mark_drops(drops, left_slope, gps, heading)
+            else:
+                drops = None
         # obstacles
         x, y = to_agent_frame(fwd[band], left[band], gps, heading)
         rows, cols = self.frame.to_cell(x, y)
@@ -112,6 +119,8 @@ class ObstacleMap:
         # than min_depth in front of it (the floor is always in range at the bottom row)
         blind = ~valid.any(axis=0) | ~valid[-1, :]
         col_range = np.where(blind, 0.0, col_range)
+        if drops is not None:  # past a drop edge is the stairwell, not free floor
+            col_range = np.where(np.isfinite(drops), np.minimum(col_range, drops), col_range)
         az = heading + np.arctan(left_slope.astype(np.float64))
         ex = gps[0] + col_range * np.cos(az)
         ey = gps[1] + col_range * np.sin(az)
@@ -141,6 +150,19 @@ class ObstacleMap:
             heading=float(heading),
         )
 
+    def _mark_drops(
+        self, drops: np.ndarray, left_slope: np.ndarray, gps: np.ndarray, heading: float
+    ) -> None:
+        """A strip `drop_mark_m` deep past each column's drop edge: stairs down."""
+        cfg = self.config
+        cols = np.flatnonzero(np.isfinite(drops))
+        az = heading + np.arctan(left_slope.astype(np.float64)[cols])
+        t = np.arange(0.0, cfg.drop_mark_m + 1e-9, 0.5 / cfg.cells_per_metre)
+        dist = drops[cols][:, None] + t[None, :]
+        x = gps[0] + dist * np.cos(az)[:, None]
+        y = gps[1] + dist * np.sin(az)[:, None]
+        self._mark_xy(x.ravel(), y.ravel(), STAIRS_DOWN)
+
     def _mark_stairs(
         self,
         fwd: np.ndarray,
@@ -154,6 +176,10 @@ class ObstacleMap:
         if not points.any():
             return
         x, y = to_agent_frame(fwd[points], left[points], gps, heading)
+        self._mark_xy(x, y, kind)
+
+    def _mark_xy(self, x: np.ndarray, y: np.ndarray, kind: int) -> None:
+        """Stair cells at agent-frame points, closed over small gaps; explored, no obstacle."""
         rows, cols = self.frame.to_cell(x, y)
         keep = self.frame.inside(rows, cols)
         rows, cols = rows[keep], cols[keep]

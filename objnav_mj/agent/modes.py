@@ -30,6 +30,7 @@ class Reason(StrEnum):
     LEAD = "lead"
     LEAD_FACE = "lead_face"
     PATROL = "patrol"
+    STAIRS = "stairs"  # on a flight towards a storey not visited yet: walking it to its end
     EXPLORED = "explored"  # nothing left to explore: STOP
     RANDOM_WALK = "random_walk"
     RANDOM_TURN = "random_turn"

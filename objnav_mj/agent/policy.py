@@ -128,6 +128,7 @@ class Agent:
             if storey != st.storey:
                 self._change_storey(storey)
             standing = z - st.storey * cfg.storey_height_m
+        st.standing = standing
         blocked = self._judge_last_action(gps)
         st.stuck.observe(st.step, gps, blocked)
         patch = st.map.update(

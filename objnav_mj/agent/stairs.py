@@ -100,3 +100,39 @@ def _bin_max(cells: np.ndarray, heights: np.ndarray) -> tuple[np.ndarray, np.nda
     last[:-1] = cell[1:] != cell[:-1]
     top = keys[last] & ((1 << 20) - 1)
     return cell[last], (top - HEIGHT_OFFSET_MM) / MM_PER_M
+
+
+def floor_drops(
+    horizontal: np.ndarray, height: np.ndarray, valid: np.ndarray, config: AgentConfig
+) -> np.ndarray:
+    """Per image column, the horizontal distance where the floor ends in a drop (NaN: none).
+
+    A steep flight down is invisible from its top: its slope matches the camera's lowest ray,
+    so the rays past the top nosing reach nothing within the depth range. What the camera does
+    see is the floor ending without anything standing on its edge: in a column, the farthest
+    floor point (within `drop_floor_tol_m` of the agent's floor) is followed by out-of-range
+    pixels, nearer than `drop_max_m`. A wall, a sofa or a doorway would be seen beyond the
+    floor instead, and an open floor ends at the depth range, not before it. Only meaningful
+    while the agent stands on a floor (heights relative to it).
+    """
+    cfg = config
+    rows, cols = height.shape
+    floor = valid & (np.abs(height) <= cfg.drop_floor_tol_m)
+    has_floor = floor.any(axis=0)
+    # topmost (farthest) floor row per column
+    top = np.where(has_floor, np.argmax(floor, axis=0), rows)
+    above = np.clip(top - 1, 0, rows - 1)
+    above2 = np.clip(top - 2, 0, rows - 1)
+    ci = np.arange(cols)
+    edge = horizontal[np.clip(top, 0, rows - 1), ci]
+    drop = (
+        has_floor
+        & (top >= 2)
+        & ~valid[above, ci]
+        & ~valid[above2, ci]
+        & valid[-1, :]  # the floor starts at the camera's feet: nothing near blocks the view
+        & (edge < cfg.drop_max_m)
+    )
+    if int(drop.sum()) < cfg.drop_min_columns:
+        return np.full(cols, np.nan)
+    return np.where(drop, edge, np.nan)

@@ -35,3 +35,4 @@ class EpisodeState:
     turn_dir: Action = Action.TURN_LEFT  # direction of the current random / backup turn
     storey: int = 0  # relative to the start storey (objnav_mj.agent.storeys)
     visited_storeys: set[int] = field(default_factory=lambda: {0})
+    standing: float = 0.0  # feet above the current storey's floor (a tread's height on stairs)

@@ -129,14 +129,12 @@ class BoxWorld:
         )
 
     # ------------------------------------------------------------------ motion
-    def support(self, p: np.ndarray) -> float:
-        """Height of the surface under p the agent can step onto from its height (0: ground)."""
-        tops = [
-            b.z1
-            for b in self.boxes
-            if b.x0 <= p[0] <= b.x1 and b.y0 <= p[1] <= b.y1 and b.z1 <= self.z + MAX_STEP_UP
-        ]
-        return max(tops, default=0.0)
+    def support(self, p: np.ndarray) -> float | None:
+        """Height of the highest surface under p within `MAX_STEP_UP` of the agent's, up or
+        down (0: ground), as the benchmark's simulator; None: a drop (the move is blocked)."""
+        tops = [0.0] + [b.z1 for b in self.boxes if b.x0 <= p[0] <= b.x1 and b.y0 <= p[1] <= b.y1]
+        near = [t for t in tops if abs(t - self.z) <= MAX_STEP_UP + 1e-9]
+        return max(near) if near else None
 
     def collides(self, p: np.ndarray, z: float | None = None) -> bool:
         """Does the agent's disc at p, standing at height z (default: its own), overlap a box
@@ -162,7 +160,7 @@ class BoxWorld:
                 [math.cos(self.heading), math.sin(self.heading)]
             )
             z = self.support(new)  # on stairs the disc spans two treads: judge from the new one
-            if self.collides(new, z):
+            if z is None or self.collides(new, z):
                 return True
             self.pos = new
             self.z = z
@@ -191,30 +189,38 @@ def room_world(intrinsics: CameraIntrinsics, size: float = 8.0, with_goal: bool 
     return world
 
 
-def two_storey_world(intrinsics: CameraIntrinsics, goal: str = "bed") -> BoxWorld:
-    """An 8 x 8 m house on two floors 3 m apart: a straight flight of 18 steps (0.167 m rise,
-    0.28 m run) along the north wall, an upper slab with a railed stairwell, the goal object
-    upstairs. The agent starts downstairs with a 3-D GPS."""
+def two_storey_world(
+    intrinsics: CameraIntrinsics, goal: str = "bed", length: float = 8.0, goal_upstairs: bool = True
+) -> BoxWorld:
+    """A `length` x 8 m house on two floors 3 m apart: a straight flight of 18 steps (0.167 m
+    rise, 0.28 m run) along the north wall rising along +x from x = 2, an upper slab with a
+    railed stairwell, the goal object upstairs (or downstairs, `goal_upstairs=False`). The
+    agent starts downstairs with a 3-D GPS. A `length` over 8 m leaves floor east of the
+    flight's top, from which the flight down can be approached head-on."""
     size, top, n = 8.0, 3.0, 18
     rise, run, x0, y0, y1 = top / n, 0.28, 2.0, 6.8, 7.8
     x_end = x0 + n * run
     walls = [
-        Box(-0.1, -0.1, size + 0.1, 0.0, 0.0, 6.0),
-        Box(-0.1, size, size + 0.1, size + 0.1, 0.0, 6.0),
+        Box(-0.1, -0.1, length + 0.1, 0.0, 0.0, 6.0),
+        Box(-0.1, size, length + 0.1, size + 0.1, 0.0, 6.0),
         Box(-0.1, -0.1, 0.0, size + 0.1, 0.0, 6.0),
-        Box(size, -0.1, size + 0.1, size + 0.1, 0.0, 6.0),
+        Box(length, -0.1, length + 0.1, size + 0.1, 0.0, 6.0),
     ]
     stairs = [Box(x0 + i * run, y0, x_end, y1, 0.0, (i + 1) * rise) for i in range(n)]
     slab = [
-        Box(0.0, 0.0, size, y0, top - 0.1, top),
+        Box(0.0, 0.0, length, y0, top - 0.1, top),
         Box(0.0, y0, x0, size, top - 0.1, top),
-        Box(x_end, y0, size, size, top - 0.1, top),
-        Box(0.0, y1, size, size, top - 0.1, top),
+        Box(x_end, y0, length, size, top - 0.1, top),
+        Box(0.0, y1, length, size, top - 0.1, top),
     ]
-    rail = [Box(x0, y0 - 0.1, x_end - 0.9, y0, top, top + 1.0)]
+    rail = [  # along the stairwell's open side and across its lower end, as in the houses
+        Box(x0, y0 - 0.1, x_end - 0.9, y0, top, top + 1.0),
+        Box(x0 - 0.1, y0 - 0.1, x0, y1, top, top + 1.0),
+    ]
+    z_goal, z_other = (top, 0.0) if goal_upstairs else (0.0, top)
     furniture = [
-        Box(1.0, 1.0, 2.6, 3.0, top, top + 0.6, goal),
-        Box(4.0, 2.0, 4.6, 2.6, 0.0, 0.9, "chair"),  # downstairs, not the goal
+        Box(1.0, 1.0, 2.6, 3.0, z_goal, z_goal + 0.6, goal),
+        Box(4.0, 2.0, 4.6, 2.6, z_other, z_other + 0.9, "chair"),  # the other floor
     ]
     return BoxWorld(
         boxes=walls + stairs + slab + rail + furniture,
