@@ -11,6 +11,7 @@ from agent_testkit import episode_state, paint
 
 from objnav_mj.agent import AgentConfig, make_agent
 from objnav_mj.agent.exploration import NearestFrontier
+from objnav_mj.agent.geometry import dominant_orientation
 from objnav_mj.agent.mapping import STAIRS_DOWN, STAIRS_UP, ObstacleMap
 from objnav_mj.agent.modes import Reason
 from objnav_mj.agent.storeys import elevation, storey_of
@@ -211,3 +212,95 @@ def test_the_frontier_agent_climbs_to_the_goal_upstairs():
     dx = max(bed.x0 - world.pos[0], 0.0, world.pos[0] - bed.x1)
     dy = max(bed.y0 - world.pos[1], 0.0, world.pos[1] - bed.y1)
     assert math.hypot(dx, dy) <= AgentConfig().stop_radius_m + 0.1
+
+
+def _upstairs_world(intr: CameraIntrinsics, x: float, y: float, heading_deg: float) -> BoxWorld:
+    """two_storey_world with floor east of the flight's top, the goal downstairs, the agent
+    upstairs at (x, y) (its start: GPS z is 0 there)."""
+    world = two_storey_world(intr, length=11.0, goal_upstairs=False)
+    world.pos = np.array([x, y])
+    world.heading = math.radians(heading_deg)
+    world.z = 3.0
+    world.__post_init__()
+    return world
+
+
+def test_a_drop_at_the_top_of_a_flight_is_stairs_down(intr):
+    # looking down the flight from 3 m before its top: the treads are below the camera's
+    # lowest ray, the floor just ends; the strip past the edge is stairs down, the stairwell
+    # beyond it stays unknown (not free floor)
+    world = _upstairs_world(intr, 10.0, 7.3, 180.0)
+    omap = _map_of(world, AgentConfig())
+    rows, cols = _footprint(omap, 3.05, 3.5, -0.3, 0.3)  # agent frame: edge 2.96 m ahead
+    assert (omap.stairs[rows, cols] == STAIRS_DOWN).mean() > 0.8
+    assert omap.obstacle[rows, cols].sum() == 0
+    rows, cols = _footprint(omap, 4.0, 4.4, -0.3, 0.3)
+    assert not omap.explored[rows, cols].any()
+    # without the classifier the stairwell is mapped as free floor up to the range
+    plain = _map_of(world, AgentConfig(stairs_from_depth=False))
+    assert plain.explored[rows, cols].all() and not plain.stairs.any()
+
+
+def test_an_open_floor_or_a_wall_is_no_drop(intr):
+    for boxes in ([], [Box(2.0, -3.0, 2.1, 3.0, 0.0, 2.5)], [Box(1.5, -0.5, 2.0, 0.5, 0.0, 0.45)]):
+        omap = _map_of(_world(intr, boxes), AgentConfig())
+        assert not (omap.stairs == STAIRS_DOWN).any()
+
+
+def test_wall_orientation():
+    rng = np.random.default_rng(0)
+    t = rng.uniform(0, 4, 400)
+    x = np.concatenate([t, np.zeros(200), np.full(200, 4.0)])
+    y = np.concatenate([np.zeros(400), t[:200], t[200:]])
+    for deg in (0.0, 17.0, 45.0, 80.0):
+        a = math.radians(deg)
+        rx, ry = math.cos(a) * x - math.sin(a) * y, math.sin(a) * x + math.cos(a) * y
+        phi = dominant_orientation(rx, ry)
+        err = (math.degrees(phi) - deg + 45.0) % 90.0 - 45.0
+        assert abs(err) <= 1.0
+    assert dominant_orientation(np.zeros(3), np.zeros(3)) is None
+
+
+def _run(world: BoxWorld, steps: int) -> tuple[Action | None, object]:
+    intr = world.intrinsics
+    agent = make_agent(AgentConfig(variant="frontier", depth_stride=2))
+    agent.reset("bed", intr, world.camera_height, seed=0)
+    action = None
+    for _ in range(steps):
+        action = agent.act(world.observe("bed"))
+        if action == Action.STOP:
+            break
+        world.step(action)
+    return action, agent
+
+
+def _near_bed(world: BoxWorld) -> bool:
+    bed = next(b for b in world.boxes if b.category == "bed")
+    dx = max(bed.x0 - world.pos[0], 0.0, world.pos[0] - bed.x1)
+    dy = max(bed.y0 - world.pos[1], 0.0, world.pos[1] - bed.y1)
+    return math.hypot(dx, dy) <= AgentConfig().stop_radius_m + 0.1
+
+
+@pytest.mark.slow
+def test_the_frontier_agent_walks_down_to_the_goal_downstairs():
+    """Upstairs, the goal downstairs: the drop at the flight's top is a stairs-down frontier,
+    the agent walks the flight it cannot see (reason `stairs`) and finds the bed."""
+    world = _upstairs_world(CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0), 10, 7.3, 180)
+    action, agent = _run(world, 200)
+    reasons = [r.reason for r in agent.step_records]
+    assert world.z == pytest.approx(0.0) and agent.state.storey == -1
+    assert reasons.count(Reason.STAIRS.value) >= 10
+    assert action == Action.STOP and _near_bed(world)
+
+
+@pytest.mark.slow
+def test_the_frontier_agent_climbs_a_flight_entered_at_an_angle():
+    """Started diagonally to the flight (45 deg to every wall), the agent steps onto it at an
+    angle; the flight walk takes the flight's axis, not its heading, and reaches the top."""
+    world = two_storey_world(CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0))
+    world.pos, world.heading = np.array([3.0, 4.0]), math.radians(45.0)
+    world.__post_init__()
+    action, agent = _run(world, 400)
+    assert world.z == pytest.approx(3.0) and agent.state.storey == 1
+    assert Reason.STAIRS.value in [r.reason for r in agent.step_records]
+    assert action == Action.STOP and _near_bed(world)
