@@ -27,8 +27,8 @@ from objnav_mj.agent.modes import Decision, Mode, Reason
 from objnav_mj.agent.planner import (
     PlanGrid,
     bearing_error,
-    next_action,
     find_frontiers,
+    next_action,
     pooled_any,
     pooled_values,
     turn_towards,
