@@ -35,6 +35,7 @@ from objnav_mj.agent.planner import (
 )
 from objnav_mj.agent.selection import is_blacklisted, query_value_map, select_waypoint
 from objnav_mj.agent.state import EpisodeState
+from objnav_mj.constants import wrap_angle
 from objnav_mj.types import Action
 
 TURNS = (Action.TURN_LEFT, Action.TURN_RIGHT)
@@ -297,15 +298,20 @@ class FlightWalk:
         longest run of stair or unknown cells ahead, on lines up to 0.4 m either side of the
         agent (it may stand at a flight's edge): up a flight its treads are mapped, down it
         the stairwell is unknown; a side wall or the floor beside the flight ends a run early.
-        Ties go to the direction nearest the heading."""
+        Ties go to the direction nearest the heading. A direction within 30 deg of the heading
+        is taken without looking: flights in the houses are entered from their ends (a
+        balustrade or a wall runs along each side), so the agent steps on roughly along them."""
         omap = self.state.map
         f = omap.frame
         t = np.arange(0.1, 3.0, 0.05)
         best, best_key = heading, (-1.0, 0.0)
+        quarter = math.pi / 2.0
+        nearest = phi + quarter * round((heading - phi) / quarter)
+        if abs(wrap_angle(nearest - heading)) <= math.radians(30.0):
+            return float(nearest)
         for k in range(4):
-            angle = phi + k * math.pi / 2.0
-            ahead = (gps[0] + math.cos(angle), gps[1] + math.sin(angle))
-            off = abs(bearing_error(ahead, gps, heading))
+            angle = phi + k * quarter
+            off = abs(float(wrap_angle(angle - heading)))
             if off > math.radians(135.0):
                 continue
             c, s = math.cos(angle), math.sin(angle)
