@@ -8,6 +8,11 @@ growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of al
     taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val_v1.json.gz \
         --scenes-root scenes -n 3
     taskset -c 0 python benchmarks/bench_agent_step.py --source synthetic -n 1
+    taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/mini.json.gz \
+        --scenes-root scenes --config configs/full_storeys.yaml   # 3-D GPS, per-storey maps
+
+`--config` takes a run config YAML (`configs/*.yaml`): its `agent` section and its `sim`
+section (e.g. `gps_dimensionality: 3`) replace the defaults; `--variant` then is ignored.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -31,14 +37,15 @@ from objnav_mj.vlm.factory import make_backend  # noqa: E402
 ABSENT = "absent_object"
 
 
-def run_env(args: argparse.Namespace, agent) -> list[list[dict]]:  # noqa: ANN001
+def run_env(args: argparse.Namespace, agent, sim: dict) -> list[list[dict]]:  # noqa: ANN001
     """Episodes through the real env; returns per-episode lists of per-step timings."""
     from objnav_mj.episodes.schema import load_episodes
     from objnav_mj.sim.config import SimConfig
     from objnav_mj.sim.env import ObjectNavEnv
 
     episodes = load_episodes(args.episodes)[:: max(args.stride, 1)][: args.n]
-    env = ObjectNavEnv(SimConfig(max_steps=args.steps), scenes_root=args.scenes_root)
+    config = SimConfig(**{**sim, "max_steps": args.steps})
+    env = ObjectNavEnv(config, scenes_root=args.scenes_root)
     out = []
     for i, ep in enumerate(episodes):
         obs, _ = env.reset(options={"episode": ep})
@@ -90,20 +97,25 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=500)
     ap.add_argument("--variant", default="full")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--config", type=Path, default=None, help="run config YAML (agent, sim)")
     args = ap.parse_args()
-    cfg = AgentConfig(variant=args.variant)
-    vlm = make_backend(VLMConfig(backend="prior")) if args.variant == "full" else None
+    raw = yaml.safe_load(args.config.read_text()) if args.config else {}
+    sim = dict(raw.get("sim") or {})
+    cfg = AgentConfig(**raw["agent"]) if raw.get("agent") else AgentConfig(variant=args.variant)
+    args.variant = cfg.variant
+    vlm = make_backend(VLMConfig(backend="prior")) if cfg.variant == "full" else None
     agent = make_agent(cfg, vlm)
     t0 = time.perf_counter()
     if args.source == "env":
         if args.episodes is None or args.scenes_root is None:
             ap.error("--source env needs --episodes and --scenes-root")
-        runs = run_env(args, agent)
+        runs = run_env(args, agent, sim)
     else:
         runs = run_synthetic(args, agent)
     all_ms = window(runs, 1, 10**6)
     print(
         f"cpu affinity: {sorted(os.sched_getaffinity(0))}; variant {args.variant}; "
+        f"config {args.config or '-'} (sim {sim or 'defaults'}); "
         f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
     )
     for key in ("map_ms", "detector_ms", "value_map_ms", "policy_planning_ms"):
