@@ -10,7 +10,7 @@ import pytest
 from agent_testkit import episode_state, paint
 
 from objnav_mj.agent import AgentConfig, make_agent
-from objnav_mj.agent.exploration import NearestFrontier
+from objnav_mj.agent.exploration import FlightWalk, NearestFrontier
 from objnav_mj.agent.geometry import dominant_orientation
 from objnav_mj.agent.mapping import STAIRS_DOWN, STAIRS_UP, ObstacleMap
 from objnav_mj.agent.modes import Reason
@@ -304,3 +304,29 @@ def test_the_frontier_agent_climbs_a_flight_entered_at_an_angle():
     assert world.z == pytest.approx(3.0) and agent.state.storey == 1
     assert Reason.STAIRS.value in [r.reason for r in agent.step_records]
     assert action == Action.STOP and _near_bed(world)
+
+
+def test_the_flight_walk_starts_only_on_a_flight_towards_an_unvisited_storey():
+    state = episode_state(AgentConfig(variant="frontier"))
+    walk = FlightWalk(state)
+    state.standing = 0.0
+    assert walk.act(np.zeros(2), 0.0, blocked=False) is None  # on the floor
+    state.standing = 0.35
+    state.visited_storeys.add(1)
+    assert walk.act(np.zeros(2), 0.0, blocked=False) is None  # upstairs already seen
+    state.visited_storeys.discard(1)
+    assert walk.act(np.zeros(2), 0.0, blocked=False) == Action.MOVE_FORWARD
+    assert walk.active
+    state.standing = 0.0  # off the flight: the planner takes over
+    assert walk.act(np.zeros(2), 0.0, blocked=False) is None and not walk.active
+
+
+@pytest.mark.parametrize("name", ["full_storeys", "frontier_storeys", "full_no_storeys"])
+def test_the_storey_presets_use_the_3d_gps(name):
+    from pathlib import Path
+
+    import yaml
+
+    raw = yaml.safe_load((Path(__file__).parents[2] / "configs" / f"{name}.yaml").read_text())
+    assert raw["sim"]["gps_dimensionality"] == 3
+    assert raw["agent"]["storey_awareness"] is (name != "full_no_storeys")
