@@ -109,30 +109,31 @@ def floor_drops(
 
     A steep flight down is invisible from its top: its slope matches the camera's lowest ray,
     so the rays past the top nosing reach nothing within the depth range. What the camera does
-    see is the floor ending without anything standing on its edge: in a column, the farthest
-    floor point (within `drop_floor_tol_m` of the agent's floor) is followed by out-of-range
-    pixels, nearer than `drop_max_m`. A wall, a sofa or a doorway would be seen beyond the
-    floor instead, and an open floor ends at the depth range, not before it. Only meaningful
-    while the agent stands on a floor (heights relative to it).
+    see is the floor ending without anything standing on its edge: in a column, the run of
+    floor points (within `drop_floor_tol_m` of the agent's floor) from the bottom row out is
+    followed by out-of-range pixels or by points below the floor (the slab's edge, the
+    stairwell's walls seen through the hole), nearer than `drop_max_m`. A wall, a sofa or a
+    doorway would be seen beyond the floor instead, and an open floor ends at the depth range,
+    not before it. Only meaningful while the agent stands on a floor (heights from it).
     """
     cfg = config
     rows, cols = height.shape
     floor = valid & (np.abs(height) <= cfg.drop_floor_tol_m)
-    has_floor = floor.any(axis=0)
-    # topmost (farthest) floor row per column
-    top = np.where(has_floor, np.argmax(floor, axis=0), rows)
-    above = np.clip(top - 1, 0, rows - 1)
-    above2 = np.clip(top - 2, 0, rows - 1)
+    # the floor run from the bottom row up (the floor at the camera's feet outwards); its
+    # first non-floor pixel must be a hole, and the one after it too
+    run = np.argmax(~floor[::-1, :], axis=0)  # floor pixels at the bottom of each column
+    run = np.where(floor.all(axis=0), rows, run)
+    top = rows - run  # row of the farthest floor pixel of the run
     ci = np.arange(cols)
+    r1 = np.clip(top - 1, 0, rows - 1)
+    r2 = np.clip(top - 2, 0, rows - 1)
+    # past the edge: out of range, or something below the floor (the slab's edge, the
+    # stairwell's walls seen through the hole): neither a floor going on nor a thing on it
+    below = -cfg.drop_floor_tol_m
+    hole1 = ~valid[r1, ci] | (height[r1, ci] < below)
+    hole2 = ~valid[r2, ci] | (height[r2, ci] < below)
     edge = horizontal[np.clip(top, 0, rows - 1), ci]
-    drop = (
-        has_floor
-        & (top >= 2)
-        & ~valid[above, ci]
-        & ~valid[above2, ci]
-        & valid[-1, :]  # the floor starts at the camera's feet: nothing near blocks the view
-        & (edge < cfg.drop_max_m)
-    )
+    drop = (run >= 1) & (top >= 2) & hole1 & hole2 & (edge < cfg.drop_max_m)
     if int(drop.sum()) < cfg.drop_min_columns:
         return np.full(cols, np.nan)
     return np.where(drop, edge, np.nan)

@@ -330,3 +330,19 @@ def test_the_storey_presets_use_the_3d_gps(name):
     raw = yaml.safe_load((Path(__file__).parents[2] / "configs" / f"{name}.yaml").read_text())
     assert raw["sim"]["gps_dimensionality"] == 3
     assert raw["agent"]["storey_awareness"] is (name != "full_no_storeys")
+
+
+def test_a_drop_whose_far_side_is_a_wall_below_the_floor(intr):
+    # a hole in the floor 2 m ahead with a wall on its far side (a flight along an outer
+    # wall): the rays past the floor's edge hit that wall below the floor, not out of range
+    top = 3.0
+    slab = [
+        Box(-3.0, -3.0, 2.0, 3.0, top - 0.1, top),
+        Box(2.0, 0.5, 4.0, 3.0, top - 0.1, top),
+        Box(2.0, -3.0, 4.0, -0.5, top - 0.1, top),
+    ]
+    world = _world(intr, [*slab, Box(4.0, -3.0, 4.1, 3.0, 0.0, 6.0)])
+    world.z = top
+    omap = _map_of(world, AgentConfig())
+    rows, cols = _footprint(omap, 2.1, 2.5, -0.3, 0.3)
+    assert (omap.stairs[rows, cols] == STAIRS_DOWN).mean() > 0.5
