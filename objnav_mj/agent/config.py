@@ -262,6 +262,21 @@ class AgentConfig(BaseModel):
     stair_commit_lookahead_m: float = Field(
         0.6, gt=0, description="pure-pursuit look-ahead along the flight's axis"
     )
+    stair_axis_snap_deg: float = Field(
+        30.0,
+        gt=0,
+        le=45,
+        description="a wall direction this close to the heading is the flight's axis",
+    )
+    stair_walls_radius_m: float = Field(
+        5.0,
+        gt=0,
+        description="obstacle cells this near give the wall directions (stair cells: 2/5 "
+        "of it place the line)",
+    )
+    stair_line_shift_m: float = Field(
+        0.1, gt=0, description="a blocked step on a flight moves the line this far sideways"
+    )
     stair_commit_max_steps: int = Field(
         80, ge=1, description="a flight not finished in this many steps is abandoned"
     )

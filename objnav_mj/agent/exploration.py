@@ -212,9 +212,9 @@ class FlightWalk:
     up, a flight entered at an angle has treads the map still holds as obstacles. Once the
     feet leave the storey's floor by `stair_commit_m`, the agent follows a straight line along
     the flight's axis (pure pursuit) until its feet are on a floor again: the flights of the
-    houses are straight. The axis is the wall direction (walls meet at right angles) nearest
-    the heading it stepped on with; the line runs through the stair cells beside it. A blocked
-    step moves the line 0.1 m away from the side the agent is on.
+    houses are straight. The axis is a wall direction (walls meet at right angles; see
+    `_axis_angle`); the line runs through the stair cells beside the agent. A blocked step
+    moves the line `stair_line_shift_m` away from the side the agent is on.
     """
 
     def __init__(self, state: EpisodeState) -> None:
@@ -254,7 +254,7 @@ class FlightWalk:
             side = float(rel @ normal)
             if abs(side) < 0.02:
                 side = float(bearing_error(tuple(self.origin + self.axis), gps, heading))
-            self.origin = self.origin - 0.1 * np.sign(side) * normal
+            self.origin = self.origin - cfg.stair_line_shift_m * np.sign(side) * normal
             rel = gps - self.origin
         s = float(rel @ self.axis)
         ahead = self.origin + np.outer(
@@ -274,7 +274,7 @@ class FlightWalk:
         omap = st.map
         f = omap.frame
         r, c = (int(v) for v in f.to_cell(gps[0], gps[1]))
-        k = int(round(5.0 * f.cells_per_metre))
+        k = int(round(st.config.stair_walls_radius_m * f.cells_per_metre))
         r0, c0 = max(r - k, 0), max(c - k, 0)
         win = omap.obstacle[r0 : r + k + 1, c0 : c + k + 1]
         rows, cols = np.nonzero(win)
@@ -284,7 +284,7 @@ class FlightWalk:
         axis = np.array([math.cos(angle), math.sin(angle)])
         normal = np.array([-axis[1], axis[0]])
         origin = np.asarray(gps, np.float64).copy()
-        k = int(round(2.0 * f.cells_per_metre))
+        k = int(round(st.config.stair_walls_radius_m / 2.5 * f.cells_per_metre))
         r0, c0 = max(r - k, 0), max(c - k, 0)
         rows, cols = np.nonzero(omap.stairs[r0 : r + k + 1, c0 : c + k + 1] == kind)
         if rows.size:  # through the middle of the stair cells beside the agent
@@ -298,16 +298,18 @@ class FlightWalk:
         longest run of stair or unknown cells ahead, on lines up to 0.4 m either side of the
         agent (it may stand at a flight's edge): up a flight its treads are mapped, down it
         the stairwell is unknown; a side wall or the floor beside the flight ends a run early.
-        Ties go to the direction nearest the heading. A direction within 30 deg of the heading
-        is taken without looking: flights in the houses are entered from their ends (a
-        balustrade or a wall runs along each side), so the agent steps on roughly along them."""
+        Ties go to the direction nearest the heading. A direction within `stair_axis_snap_deg`
+        of the heading is taken without looking: flights in the houses are entered from their
+        ends (a balustrade or a wall runs along each side), so the agent steps on along them."""
         omap = self.state.map
         f = omap.frame
         t = np.arange(0.1, 3.0, 0.05)
         best, best_key = heading, (-1.0, 0.0)
         quarter = math.pi / 2.0
         nearest = phi + quarter * round((heading - phi) / quarter)
-        if abs(wrap_angle(nearest - heading)) <= math.radians(30.0):
+        if abs(wrap_angle(nearest - heading)) <= math.radians(
+            self.state.config.stair_axis_snap_deg
+        ):
             return float(nearest)
         for k in range(4):
             angle = phi + k * quarter
