@@ -66,12 +66,14 @@ class ObstacleMap:
         gps: np.ndarray,
         heading: float,
         standing: float = 0.0,
+        drops: bool = False,
     ) -> FovPatch:
         """Add one depth frame taken at (gps, heading); return the cells it saw.
 
         `standing`: how high the agent's feet are above this storey's floor (0 on the floor,
         a tread's height on stairs, negative on the stairs below it); heights are taken from
-        the storey's floor, the obstacle band from the agent's feet.
+        the storey's floor, the obstacle band from the agent's feet. `drops`: look for the
+        floor ending in a drop (stairs down; only with storeys known: a 3-D GPS).
         """
         cfg = self.config
         stride = cfg.depth_stride
@@ -94,13 +96,13 @@ class ObstacleMap:
                 band &= ~on_stairs
                 self._mark_stairs(fwd, left, gps, heading, steps.up, STAIRS_UP)
                 self._mark_stairs(fwd, left, gps, heading, steps.down, STAIRS_DOWN)
-        drops = None
-        if cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
-            drops = floor_drops(fwd * scale[None, :], height - standing, valid, cfg)
-            if np.isfinite(drops).any():
-                self._mark_drops(drops, left_slope, gps, heading)
+        edges = None
+        if drops and cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
+            edges = floor_drops(fwd * scale[None, :], height - standing, valid, cfg)
+            if np.isfinite(edges).any():
+                self._mark_drops(edges, left_slope, gps, heading)
             else:
-                drops = None
+                edges = None
         # obstacles
         x, y = to_agent_frame(fwd[band], left[band], gps, heading)
         rows, cols = self.frame.to_cell(x, y)
@@ -119,8 +121,8 @@ class ObstacleMap:
         # than min_depth in front of it (the floor is always in range at the bottom row)
         blind = ~valid.any(axis=0) | ~valid[-1, :]
         col_range = np.where(blind, 0.0, col_range)
-        if drops is not None:  # past a drop edge is the stairwell, not free floor
-            col_range = np.where(np.isfinite(drops), np.minimum(col_range, drops), col_range)
+        if edges is not None:  # past a drop edge is the stairwell, not free floor
+            col_range = np.where(np.isfinite(edges), np.minimum(col_range, edges), col_range)
         az = heading + np.arctan(left_slope.astype(np.float64))
         ex = gps[0] + col_range * np.cos(az)
         ey = gps[1] + col_range * np.sin(az)

@@ -132,7 +132,7 @@ class Agent:
         blocked = self._judge_last_action(gps)
         st.stuck.observe(st.step, gps, blocked)
         patch = st.map.update(
-            obs.depth, self.intrinsics, self.camera_height, gps, heading, standing
+            obs.depth, self.intrinsics, self.camera_height, gps, heading, standing, z is not None
         )
         t_map = time.perf_counter()
         dets = [describe(d, obs.depth) for d in self.detector.detect(obs, st.rng)]

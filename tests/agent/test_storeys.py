@@ -43,10 +43,11 @@ def intr() -> CameraIntrinsics:
     return CameraIntrinsics(320, 240, math.radians(79.0), 0.5, 5.0)
 
 
-def _map_of(world: BoxWorld, config: AgentConfig) -> ObstacleMap:
+def _map_of(world: BoxWorld, config: AgentConfig, drops: bool = True) -> ObstacleMap:
+    """One frame's map, as the storey-aware agent makes it (drops looked for)."""
     obs = world.observe("bed")
     omap = ObstacleMap(config)
-    omap.update(obs.depth, world.intrinsics, world.camera_height, np.zeros(2), 0.0)
+    omap.update(obs.depth, world.intrinsics, world.camera_height, np.zeros(2), 0.0, 0.0, drops)
     return omap
 
 
@@ -236,9 +237,13 @@ def test_a_drop_at_the_top_of_a_flight_is_stairs_down(intr):
     assert omap.obstacle[rows, cols].sum() == 0
     rows, cols = _footprint(omap, 4.0, 4.4, -0.3, 0.3)
     assert not omap.explored[rows, cols].any()
-    # without the classifier the stairwell is mapped as free floor up to the range
-    plain = _map_of(world, AgentConfig(stairs_from_depth=False))
-    assert plain.explored[rows, cols].all() and not plain.stairs.any()
+    # without the classifier, or without a 3-D GPS (storeys unknown: v1 houses keep their
+    # records), the stairwell is mapped as free floor up to the range
+    for plain in (
+        _map_of(world, AgentConfig(stairs_from_depth=False)),
+        _map_of(world, AgentConfig(), drops=False),
+    ):
+        assert plain.explored[rows, cols].all() and not plain.stairs.any()
 
 
 def test_an_open_floor_or_a_wall_is_no_drop(intr):
