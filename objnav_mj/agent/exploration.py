@@ -214,7 +214,8 @@ class FlightWalk:
     the flight's axis (pure pursuit) until its feet are on a floor again: the flights of the
     houses are straight. The axis is a wall direction (walls meet at right angles; see
     `_axis_angle`); the line runs through the stair cells beside the agent. A blocked step
-    moves the line `stair_line_shift_m` away from the side the agent is on.
+    moves the line `stair_line_shift_m` away from the side the agent was heading to (or, heading
+    along the line, away from the side it is on).
     """
 
     def __init__(self, state: EpisodeState) -> None:
@@ -250,10 +251,10 @@ class FlightWalk:
         assert self.origin is not None and self.axis is not None
         normal = np.array([-self.axis[1], self.axis[0]])
         rel = gps - self.origin
-        if blocked:  # against a side: move the line away from it
-            side = float(rel @ normal)
-            if abs(side) < 0.02:
-                side = float(bearing_error(tuple(self.origin + self.axis), gps, heading))
+        if blocked:  # against a side: move the line away from the side it was heading to
+            side = math.sin(heading - math.atan2(self.axis[1], self.axis[0]))
+            if abs(side) < 0.05:  # heading along the line: away from where the agent is
+                side = float(rel @ normal)
             self.origin = self.origin - cfg.stair_line_shift_m * np.sign(side) * normal
             rel = gps - self.origin
         s = float(rel @ self.axis)

@@ -351,3 +351,17 @@ def test_a_drop_whose_far_side_is_a_wall_below_the_floor(intr):
     omap = _map_of(world, AgentConfig())
     rows, cols = _footprint(omap, 2.1, 2.5, -0.3, 0.3)
     assert (omap.stairs[rows, cols] == STAIRS_DOWN).mean() > 0.5
+
+
+def test_a_blocked_step_on_a_flight_moves_the_line_away_from_that_side():
+    state = episode_state(AgentConfig(variant="frontier"))
+    walk = FlightWalk(state)
+    state.standing = -0.35  # going down, storey -1 not visited
+    walk.act(np.zeros(2), 0.0, blocked=False)
+    y0 = float(walk.origin[1])
+    # heading 30 deg left of the axis and blocked: the wall is on the left, the line moves right
+    walk.axis = np.array([1.0, 0.0])
+    walk.act(np.array([0.5, y0]), math.radians(30.0), blocked=True)
+    assert walk.origin[1] == pytest.approx(y0 - AgentConfig().stair_line_shift_m)
+    walk.act(np.array([0.75, y0]), math.radians(-30.0), blocked=True)
+    assert walk.origin[1] == pytest.approx(y0)
