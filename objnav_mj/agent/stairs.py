@@ -100,3 +100,40 @@ def _bin_max(cells: np.ndarray, heights: np.ndarray) -> tuple[np.ndarray, np.nda
     last[:-1] = cell[1:] != cell[:-1]
     top = keys[last] & ((1 << 20) - 1)
     return cell[last], (top - HEIGHT_OFFSET_MM) / MM_PER_M
+
+
+def floor_drops(
+    horizontal: np.ndarray, height: np.ndarray, valid: np.ndarray, config: AgentConfig
+) -> np.ndarray:
+    """Per image column, the horizontal distance where the floor ends in a drop (NaN: none).
+
+    A steep flight down is invisible from its top: its slope matches the camera's lowest ray,
+    so the rays past the top nosing reach nothing within the depth range. What the camera does
+    see is the floor ending without anything standing on its edge: in a column, the run of
+    floor points (within `drop_floor_tol_m` of the agent's floor) from the bottom row out is
+    followed by out-of-range pixels or by points below the floor (the slab's edge, the
+    stairwell's walls seen through the hole), nearer than `drop_max_m`. A wall, a sofa or a
+    doorway would be seen beyond the floor instead, and an open floor ends at the depth range,
+    not before it. Only meaningful while the agent stands on a floor (heights from it).
+    """
+    cfg = config
+    rows, cols = height.shape
+    floor = valid & (np.abs(height) <= cfg.drop_floor_tol_m)
+    # the floor run from the bottom row up (the floor at the camera's feet outwards); its
+    # first non-floor pixel must be a hole, and the one after it too
+    run = np.argmax(~floor[::-1, :], axis=0)  # floor pixels at the bottom of each column
+    run = np.where(floor.all(axis=0), rows, run)
+    top = rows - run  # row of the farthest floor pixel of the run
+    ci = np.arange(cols)
+    r1 = np.clip(top - 1, 0, rows - 1)
+    r2 = np.clip(top - 2, 0, rows - 1)
+    # past the edge: out of range, or something below the floor (the slab's edge, the
+    # stairwell's walls seen through the hole): neither a floor going on nor a thing on it
+    below = -cfg.drop_floor_tol_m
+    hole1 = ~valid[r1, ci] | (height[r1, ci] < below)
+    hole2 = ~valid[r2, ci] | (height[r2, ci] < below)
+    edge = horizontal[np.clip(top, 0, rows - 1), ci]
+    drop = (run >= 1) & (top >= 2) & hole1 & hole2 & (edge < cfg.drop_max_m)
+    if int(drop.sum()) < cfg.drop_min_columns:
+        return np.full(cols, np.nan)
+    return np.where(drop, edge, np.nan)
