@@ -30,4 +30,6 @@ done
 objnav-bench compare "${runs[@]}" \
   --title "v2 val (300 episodes): full agent (offline prior scorer) vs baselines" \
   --out "${dest}" > /dev/null
-echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, <agent>/report/)"
+python scripts/storey_breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
+  --out "${dest}/storeys.md" > /dev/null
+echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, <agent>/report/)"

@@ -1,6 +1,7 @@
 # Storey awareness on two-storey houses (Benchmark v2): the full agent with and without one map
-# per storey, and the frontier baseline with it. All three need the 3-D GPS:
-#   objnav-bench ablate --preset storeys --split val --out runs/storeys sim.gps_dimensionality=3
+# per storey, and the frontier baseline with it. All three configs set the 3-D GPS themselves
+# (sim.gps_dimensionality: 3), so the ablation changes only the agent's use of it:
+#   objnav-bench ablate --preset storeys --split val --out runs/storeys
 description: full agent with and without storey awareness, and the frontier baseline
 runs:
   full_storeys: full_storeys.yaml

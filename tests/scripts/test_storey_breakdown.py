@@ -1,0 +1,45 @@
+"""scripts/storey_breakdown.py groups a run's records by where the goal is (mini: one
+two-storey and one one-storey house)."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+from objnav_mj.episodes.schema import load_episodes
+from objnav_mj.paths import data_root
+
+SCRIPT = Path(__file__).parents[2] / "scripts" / "storey_breakdown.py"
+
+
+def _module():
+    spec = importlib.util.spec_from_file_location("storey_breakdown", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_groups_follow_the_episode_info_and_house_storeys(tmp_path):
+    root = data_root()
+    episodes = load_episodes(root / "episodes" / "mini.json.gz")
+    run = tmp_path / "frontier"
+    run.mkdir()
+    # succeed exactly on the same-storey episodes of the two-storey house
+    two = {e.scene_id for e in episodes if e.info["cross_storey"]}
+    records = [
+        {
+            "episode_id": e.episode_id,
+            "scene_id": e.scene_id,
+            "success": e.scene_id in two and not e.info["cross_storey"],
+            "spl": 0.5 if e.scene_id in two and not e.info["cross_storey"] else 0.0,
+        }
+        for e in episodes
+    ]
+    (run / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in records))
+    table = _module().breakdown([run], root / "episodes" / "mini.json.gz", root / "scenes")
+    rows = {r["goal"]: r for r in table.to_dict("records")}
+    n_cross = sum(bool(e.info["cross_storey"]) for e in episodes)
+    assert rows["two-storey, other storey"]["N"] == n_cross
+    assert rows["two-storey, other storey"]["SR (%)"] == "0.0"
+    assert rows["two-storey, same storey"]["SR (%)"] == "100.0"
+    assert rows["two-storey, same storey"]["SPL (%)"] == "50.0"
+    assert rows["one-storey house"]["N"] == sum(e.scene_id not in two for e in episodes)
