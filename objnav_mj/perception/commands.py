@@ -15,6 +15,23 @@ def _fail(exc: Exception) -> None:
     raise SystemExit(2)
 
 
+def parse_look(text: str) -> tuple[tuple[str, float], ...]:
+    """'chair=2,sofa=1.5' -> (('chair', 2.0), ('sofa', 1.5)); weights must be > 0."""
+    out = []
+    for item in (t.strip() for t in text.split(",")):
+        if not item:
+            continue
+        cat, sep, w = item.partition("=")
+        try:
+            weight = float(w) if sep else 1.0
+        except ValueError:
+            raise ValueError(f"--look {item!r}: weight is not a number") from None
+        if not cat or weight <= 0:
+            raise ValueError(f"--look {item!r}: need CATEGORY=WEIGHT with WEIGHT > 0")
+        out.append((cat, weight))
+    return tuple(out)
+
+
 @click.command("build-detector-data")
 @click.option("--out", "out_dir", type=click.Path(path_type=Path), required=True)
 @click.option("--houses", "num_houses", type=int, default=300, show_default=True)
@@ -24,6 +41,21 @@ def _fail(exc: Exception) -> None:
 @click.option("--height", type=int, default=120, show_default=True)
 @click.option("--houses-per-shard", type=int, default=10, show_default=True)
 @click.option("--generator-version", type=click.Choice(["1", "2"]), default="1", show_default=True)
+@click.option(
+    "--distractors",
+    default="",
+    help="comma-separated categories labelled as their own classes after the targets "
+    "(e.g. armchair,bench,stool,picture_frame,mirror); others are background",
+)
+@click.option(
+    "--look",
+    "look",
+    default="",
+    help="object poses look at these categories with these weights, e.g. chair=2,sofa=2,"
+    "bed=1,...; empty: the six targets, uniformly",
+)
+@click.option("--object-share", type=float, default=0.5, show_default=True)
+@click.option("--workers", type=int, default=1, show_default=True, help="render processes")
 def build_detector_data(
     out_dir: Path,
     num_houses: int,
@@ -33,13 +65,22 @@ def build_detector_data(
     height: int,
     houses_per_shard: int,
     generator_version: str,
+    distractors: str,
+    look: str,
+    object_share: float,
+    workers: int,
 ) -> None:
     """Render labelled RGB-D frames from `train` houses into OUT (resumable)."""
     from objnav_mj.perception.dataset import DatasetSpec, build_dataset, train_house_seeds
+    from objnav_mj.perception.labels import label_set
 
     try:
         if frames_per_house < 2 or houses_per_shard < 1 or width < 8 or height < 8:
             raise ValueError("need --frames-per-house >= 2, --houses-per-shard >= 1, size >= 8")
+        if not 0 <= object_share <= 1 or workers < 1:
+            raise ValueError("need 0 <= --object-share <= 1 and --workers >= 1")
+        labels = label_set(tuple(c.strip() for c in distractors.split(",") if c.strip()))
+        look_weights = parse_look(look)
         spec = DatasetSpec(
             house_seeds=train_house_seeds(num_houses, seed),
             frames_per_house=frames_per_house,
@@ -48,8 +89,11 @@ def build_detector_data(
             height=height,
             houses_per_shard=houses_per_shard,
             generator_version=int(generator_version),
+            labels=labels,
+            look_weights=look_weights,
+            object_share=object_share,
         )
-        paths = build_dataset(out_dir, spec)
+        paths = build_dataset(out_dir, spec, workers=workers)
     except (ObjnavError, ValueError) as exc:
         _fail(exc)
     click.echo(f"{len(paths)} shards, {num_houses * frames_per_house} frames in {out_dir}")
@@ -80,6 +124,14 @@ def build_detector_data(
     help="warm start from this checkpoint's weights (fresh optimiser and schedule)",
 )
 @click.option("--max-minutes", type=float, default=None, help="checkpoint and stop after this")
+@click.option("--arch", type=click.Choice(["fpn", "unet"]), default="fpn", show_default=True)
+@click.option(
+    "--dice-weight",
+    type=float,
+    default=0.0,
+    show_default=True,
+    help="add this times the soft Dice loss of the classes present (0: cross-entropy only)",
+)
 @click.option(
     "--export",
     "export_path",
@@ -101,6 +153,8 @@ def train_detector(
     oversample_power: float,
     init_from: Path | None,
     max_minutes: float | None,
+    arch: str,
+    dice_weight: float,
     export_path: Path | None,
 ) -> None:
     """Train the RGB-D segmentation net on a build-detector-data set (seeded, resumable)."""
@@ -109,6 +163,8 @@ def train_detector(
     try:
         if min(epochs, batch_size, width, threads) < 1 or lr <= 0 or holdout_houses < 0:
             raise ValueError("epochs, batch size, width, threads must be >= 1 and lr > 0")
+        if dice_weight < 0:
+            raise ValueError(f"--dice-weight {dice_weight} is negative")
         if not 0 <= oversample_power <= 2:
             raise ValueError(f"--oversample-power {oversample_power} is not in [0, 2]")
         cfg = TrainConfig(
@@ -121,6 +177,8 @@ def train_detector(
             threads=threads,
             oversample_power=oversample_power,
             init_from=None if init_from is None else str(init_from.resolve()),
+            arch=arch,
+            dice_weight=dice_weight,
         )
         summary = train(data_dir, out_dir, cfg, resume=resume, max_minutes=max_minutes)
         click.echo(

@@ -44,6 +44,9 @@ class DatasetSpec:
     labels: tuple[str, ...] = DEFAULT_LABELS
     generator_version: int = 1  # scene generator the houses are built with (1 or 2)
     version: int = DATASET_VERSION
+    # categories object poses look at, with draw weights; () = the six targets, uniformly
+    look_weights: tuple[tuple[str, float], ...] = ()
+    object_share: float = 0.5  # share of a house's frames that look at an object
 
     def shards(self) -> list[tuple[int, ...]]:
         """House seeds grouped per shard, in order."""
@@ -55,6 +58,9 @@ class DatasetSpec:
         d = asdict(self)
         d["house_seeds"] = list(self.house_seeds)
         d["labels"] = list(self.labels)
+        d["look_weights"] = [list(kv) for kv in self.look_weights]
+        if not self.look_weights and self.object_share == 0.5:
+            del d["look_weights"], d["object_share"]  # sets built before these options
         return d
 
 
@@ -99,7 +105,14 @@ def render_house_frames(
     renderer = renderer_cache["renderer"]
     renderer.set_scene(world.scene)
     rng = np.random.default_rng([spec.seed, house_seed])
-    poses = sample_poses(world, rng, spec.frames_per_house, cfg)
+    poses = sample_poses(
+        world,
+        rng,
+        spec.frames_per_house,
+        cfg,
+        dict(spec.look_weights) if spec.look_weights else None,
+        spec.object_share,
+    )
     table = instance_label_table(world.scene.instance_category, spec.labels)
     rgbs, depths, labels = [], [], []
     for pose in poses:
@@ -152,8 +165,38 @@ def open_dataset(out_dir: Path, spec: DatasetSpec) -> None:
     path.write_text(json.dumps(spec.to_json(), indent=1) + "\n")
 
 
-def build_dataset(out_dir: Path, spec: DatasetSpec, progress: bool = True) -> list[Path]:
-    """Render every missing shard of `spec` into out_dir; returns all shard paths."""
+def _build_shards(out_dir: Path, spec: DatasetSpec, todo: list[int]) -> None:
+    """Render and write the shards `todo` (one process, one renderer)."""
+    shards = spec.shards()
+    cache: dict = {}
+    with tempfile.TemporaryDirectory(prefix="objnav_det_") as tmp:
+        for k in todo:
+            parts = []
+            for house in shards[k]:
+                parts.append(render_house_frames(house, spec, cache, Path(tmp)))
+            _write_shard(
+                shard_path(out_dir, k),
+                {key: np.concatenate([p[key] for p in parts]) for key in parts[0]},
+            )
+    if "renderer" in cache:
+        cache["renderer"].close()
+
+
+def _worker(args: tuple[Path, DatasetSpec, list[int]]) -> int:
+    """Process-pool entry: build some shards, return how many."""
+    out_dir, spec, todo = args
+    _build_shards(out_dir, spec, todo)
+    return len(todo)
+
+
+def build_dataset(
+    out_dir: Path, spec: DatasetSpec, progress: bool = True, workers: int = 1
+) -> list[Path]:
+    """Render every missing shard of `spec` into out_dir; returns all shard paths.
+
+    With workers > 1 the missing shards are dealt round-robin to that many processes (each
+    with its own renderer); a shard's frames depend only on its seeds, so the set is the same.
+    """
     from tqdm import tqdm
 
     check_train_seeds(spec.house_seeds)
@@ -162,25 +205,24 @@ def build_dataset(out_dir: Path, spec: DatasetSpec, progress: bool = True) -> li
     paths = [shard_path(out_dir, k) for k in range(len(shards))]
     todo = [k for k, p in enumerate(paths) if not p.is_file()]
     bar = tqdm(
-        total=len(spec.house_seeds),
-        initial=(len(shards) - len(todo)) * spec.houses_per_shard,
-        unit="house",
+        total=len(shards),
+        initial=len(shards) - len(todo),
+        unit="shard",
         desc="detector frames",
         disable=not progress,
     )
-    cache: dict = {}
-    with tempfile.TemporaryDirectory(prefix="objnav_det_") as tmp:
+    if workers <= 1 or len(todo) <= 1:
         for k in todo:
-            parts = []
-            for house in shards[k]:
-                parts.append(render_house_frames(house, spec, cache, Path(tmp)))
-                bar.update(1)
-            _write_shard(
-                paths[k], {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
-            )
+            _build_shards(out_dir, spec, [k])
+            bar.update(1)
+    else:
+        import multiprocessing as mp
+
+        jobs = [(Path(out_dir), spec, [k]) for k in todo]
+        with mp.get_context("spawn").Pool(min(workers, len(todo))) as pool:
+            for n in pool.imap_unordered(_worker, jobs):
+                bar.update(n)
     bar.close()
-    if "renderer" in cache:
-        cache["renderer"].close()
     return paths
 
 
@@ -191,6 +233,7 @@ def load_spec(data_dir: Path) -> DatasetSpec:
         raw = json.loads(path.read_text())
         raw["house_seeds"] = tuple(raw["house_seeds"])
         raw["labels"] = tuple(raw["labels"])
+        raw["look_weights"] = tuple((str(c), float(w)) for c, w in raw.get("look_weights", ()))
         return DatasetSpec(**raw)
     except (OSError, json.JSONDecodeError, KeyError, TypeError) as exc:
         raise DatasetError(f"{path}: not a detector data set: {exc}") from exc

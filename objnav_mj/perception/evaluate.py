@@ -130,17 +130,22 @@ class Tally:
 
 
 def split_scene_files(split: str) -> list[Path]:
-    """House XMLs of a frozen split (`val_v1` reads scenes/val until the v2 rename lands)."""
-    from objnav_mj.paths import scenes_dir
+    """House XMLs of a frozen split; v2 `val` / `test` houses are materialised on first use."""
+    from objnav_mj.episodes.splits import get_spec, materialise_split
+    from objnav_mj.paths import data_root, scenes_dir
 
+    if split == "train":
+        raise EvalError("evaluate on held-out houses (val_v1, val), not on train")
+    try:
+        spec = get_spec(split)
+    except ObjnavError as exc:
+        raise EvalError(str(exc)) from exc
+    if spec.scenes == "materialise":
+        materialise_split(split, data_root())  # v2 val / test: houses made from the manifest
     d = scenes_dir(split)
-    if not d.is_dir() and split == "val_v1":
-        d = scenes_dir("val")
     files = sorted(d.glob("house_*.xml"))
     if not files:
         raise EvalError(f"{d}: no house_*.xml for split {split!r}")
-    if split == "train":
-        raise EvalError("evaluate on held-out houses (val_v1, val), not on train")
     return files
 
 

@@ -9,18 +9,18 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from objnav_mj.agent.learned_detector import DEPTH_SCALE_M, RGB_MEAN, RGB_STD, card_path_for
 from objnav_mj.perception.dataset import load_frames, load_spec
-from objnav_mj.perception.model import SegNet, num_params
+from objnav_mj.perception.model import make_model, num_params
 from objnav_mj.perception.train import (
     THRESHOLDS,
     TrainConfig,
     holdout_confusions,
     iou_from_confusion,
     split_houses,
+    target_miou,
 )
 
 MIN_REGION_PX = 4  # at 160 x 120: the agent's 60-pixel minimum area at 640 x 480
@@ -32,7 +32,7 @@ class DeployedNet(torch.nn.Module):
     (uint8) and its probability. Normalisation, softmax and argmax live in the graph (they
     cost more than the network in numpy); the constants are `network_input`'s."""
 
-    def __init__(self, net: SegNet) -> None:
+    def __init__(self, net: torch.nn.Module) -> None:
         super().__init__()
         self.net = net
         self.register_buffer("mean", torch.tensor(RGB_MEAN).view(1, 3, 1, 1))
@@ -47,17 +47,17 @@ class DeployedNet(torch.nn.Module):
         return label.to(torch.uint8), conf
 
 
-def load_model(checkpoint: Path) -> tuple[SegNet, dict]:
+def load_model(checkpoint: Path) -> tuple[torch.nn.Module, dict]:
     """The model of a checkpoint (eval mode) and the checkpoint dict."""
     ckpt = torch.load(Path(checkpoint), weights_only=False)
     cfg = TrainConfig(**ckpt["config"])
-    model = SegNet(len(ckpt["labels"]), cfg.width)
+    model = make_model(cfg.arch, len(ckpt["labels"]), cfg.width)
     model.load_state_dict(ckpt["model"])
     model.eval()
     return model, ckpt
 
 
-def pick_threshold(model: SegNet, data_dir: Path, cfg: TrainConfig) -> tuple[float, dict]:
+def pick_threshold(model: torch.nn.Module, data_dir: Path, cfg: TrainConfig) -> tuple[float, dict]:
     """Threshold with the best held-out mean target IoU, and the per-class IoUs there."""
     frames = load_frames(data_dir)
     nc = len(load_spec(data_dir).labels)
@@ -65,7 +65,7 @@ def pick_threshold(model: SegNet, data_dir: Path, cfg: TrainConfig) -> tuple[flo
     if len(held) == 0:
         return 0.5, {}
     cms = holdout_confusions(model, frames, held, nc)
-    scores = {t: float(np.nanmean(iou_from_confusion(cms[t])[1:])) for t in THRESHOLDS}
+    scores = {t: target_miou(cms[t]) for t in THRESHOLDS}
     best = max(THRESHOLDS, key=lambda t: scores[t])
     return best, {
         "holdout_miou_by_threshold": {str(t): round(v, 4) for t, v in scores.items()},
@@ -111,6 +111,9 @@ def export_onnx(checkpoint: Path, data_dir: Path, out_path: Path) -> dict:
             "house_seeds": list(spec.house_seeds),
             "frames_per_house": spec.frames_per_house,
             "seed": spec.seed,
+            "generator_version": spec.generator_version,
+            "look_weights": [list(kv) for kv in spec.look_weights],
+            "object_share": spec.object_share,
             "holdout_houses": cfg.holdout_houses,
         },
         **holdout,

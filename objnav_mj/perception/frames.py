@@ -57,20 +57,37 @@ def _walk_poses(world: World, rng: np.random.Generator, n: int, cfg: SimConfig) 
     return poses
 
 
-def _object_poses(world: World, rng: np.random.Generator, n: int) -> list[Pose]:
-    """Poses looking at target objects; categories drawn uniformly among those present."""
+def _object_poses(
+    world: World,
+    rng: np.random.Generator,
+    n: int,
+    look_weights: dict[str, float] | None = None,
+) -> list[Pose]:
+    """Poses looking at objects; categories drawn among those present.
+
+    Without `look_weights` the categories are the targets, drawn uniformly (what evaluation
+    uses); with it, any category with a weight may be looked at, drawn in proportion to its
+    weight (a training set can look at chairs more often, or at look-alike distractors).
+    """
     meta = world.scene.metadata
+    weights = look_weights or dict.fromkeys(TARGET_CATEGORIES, 1.0)
     by_cat: dict[str, list] = {}
     for o in meta.objects:
-        if o.category in TARGET_CATEGORIES:
+        if weights.get(o.category, 0.0) > 0:
             by_cat.setdefault(o.category, []).append(o)
     cells_xy = world.grid.cell_to_world(np.argwhere(world.grid.navigable))
     cats = sorted(by_cat)
+    p = np.array([weights[c] for c in cats], dtype=np.float64)
+    p = p / p.sum() if cats else p
     poses: list[Pose] = []
     tries = 0
     while cats and len(poses) < n and tries < 20 * n:
         tries += 1
-        objs = by_cat[cats[int(rng.integers(len(cats)))]]
+        if look_weights is None:
+            cat = cats[int(rng.integers(len(cats)))]  # the original draw: eval poses unchanged
+        else:
+            cat = cats[int(rng.choice(len(cats), p=p))]
+        objs = by_cat[cat]
         obj = objs[int(rng.integers(len(objs)))]
         centre = np.array(obj.position[:2])
         d = np.hypot(*(cells_xy - centre).T)
@@ -84,9 +101,16 @@ def _object_poses(world: World, rng: np.random.Generator, n: int) -> list[Pose]:
     return poses
 
 
-def sample_poses(world: World, rng: np.random.Generator, n: int, cfg: SimConfig) -> list[Pose]:
-    """n poses: half along random walks, half looking at target objects (walks fill up)."""
-    objects = _object_poses(world, rng, n // 2)
+def sample_poses(
+    world: World,
+    rng: np.random.Generator,
+    n: int,
+    cfg: SimConfig,
+    look_weights: dict[str, float] | None = None,
+    object_share: float = 0.5,
+) -> list[Pose]:
+    """n poses: walks, and `object_share` of them looking at objects (walks fill up)."""
+    objects = _object_poses(world, rng, int(n * object_share), look_weights)
     return _walk_poses(world, rng, n - len(objects), cfg) + objects
 
 

@@ -22,7 +22,8 @@ from torch.nn import functional as F
 from objnav_mj.agent.learned_detector import network_input
 from objnav_mj.errors import ObjnavError
 from objnav_mj.perception.dataset import load_frames, load_spec
-from objnav_mj.perception.model import SegNet, num_params
+from objnav_mj.perception.model import make_model, num_params
+from objnav_mj.types import TARGET_CATEGORIES
 
 log = logging.getLogger(__name__)
 LAST = "last.pt"
@@ -55,6 +56,31 @@ class TrainConfig:
     oversample_power: float = 0.0
     # warm start: the weights (not the optimiser or schedule) of this checkpoint
     init_from: str | None = None
+    arch: str = "fpn"  # fpn (SegNet) | unet (skips decoded to stride 1)
+    # > 0: adds this times the soft Dice loss of the non-background classes present in the
+    # batch, which weighs a thin chair as much as a bed (cross-entropy weighs pixels)
+    dice_weight: float = 0.0
+
+
+def warm_start(model: torch.nn.Module, weights: dict[str, torch.Tensor]) -> int:
+    """Copy every module of `weights` whose tensor names and shapes match; returns how many
+    tensors.
+
+    All encoder tensors (`enc*`) must match (else 0 is returned and nothing is copied): a
+    trained SegNet thus starts a U-Net's encoder, or a net with more classes (a new head).
+    """
+    own = model.state_dict()
+    enc = [k for k in own if k.startswith("enc")]
+    if any(k not in weights or weights[k].shape != own[k].shape for k in enc):
+        return 0
+    same: dict[str, torch.Tensor] = {}
+    for top in {k.split(".")[0] for k in own}:  # a module is copied whole or not at all
+        keys = [k for k in own if k.split(".")[0] == top]
+        if all(k in weights and weights[k].shape == own[k].shape for k in keys):
+            same.update({k: weights[k] for k in keys})
+    own.update(same)
+    model.load_state_dict(own)
+    return len(same)
 
 
 def split_houses(house: np.ndarray, holdout: int) -> tuple[np.ndarray, np.ndarray]:
@@ -134,6 +160,25 @@ def augment(
     return rgb, depth.astype(np.float32), label
 
 
+def target_miou(cm: np.ndarray) -> float:
+    """Mean IoU over the six target classes (indices 1-6; distractor classes excluded)."""
+    return float(np.nanmean(iou_from_confusion(cm)[1 : 1 + len(TARGET_CATEGORIES)]))
+
+
+def dice_loss(logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """1 - soft Dice, averaged over the non-background classes present in the batch."""
+    prob = torch.softmax(logits, 1)
+    onehot = F.one_hot(target, logits.shape[1]).permute(0, 3, 1, 2).to(prob.dtype)
+    inter = (prob * onehot).sum((0, 2, 3))
+    denom = prob.sum((0, 2, 3)) + onehot.sum((0, 2, 3))
+    present = onehot.sum((0, 2, 3)) > 0
+    present[0] = False
+    if not bool(present.any()):
+        return logits.sum() * 0.0
+    dice = (2 * inter + 1.0) / (denom + 1.0)
+    return 1.0 - dice[present].mean()
+
+
 def confusion(pred: np.ndarray, label: np.ndarray, num_classes: int) -> np.ndarray:
     """num_classes x num_classes pixel confusion matrix (rows: truth)."""
     idx = label.astype(np.int64).ravel() * num_classes + pred.astype(np.int64).ravel()
@@ -150,7 +195,7 @@ def iou_from_confusion(cm: np.ndarray) -> np.ndarray:
 
 @torch.no_grad()
 def holdout_confusions(
-    model: SegNet, frames: dict[str, np.ndarray], idx: np.ndarray, num_classes: int
+    model: torch.nn.Module, frames: dict[str, np.ndarray], idx: np.ndarray, num_classes: int
 ) -> dict[float, np.ndarray]:
     """Confusion matrix per candidate threshold (pixels under it count as background)."""
     model.eval()
@@ -201,17 +246,19 @@ def train(
     weights = torch.from_numpy(class_weights(frames["label"][train_idx], nc, cfg))
     probs = frame_probabilities(frames["label"][train_idx], nc, cfg.oversample_power)
     torch.manual_seed(cfg.seed)
-    model = SegNet(nc, cfg.width)
+    model = make_model(cfg.arch, nc, cfg.width)
     if cfg.init_from is not None:
         init = torch.load(cfg.init_from, weights_only=False)
-        try:
-            model.load_state_dict(init["model"])
-        except (KeyError, RuntimeError) as exc:
-            raise TrainError(f"init_from {cfg.init_from}: not a width-{cfg.width} SegNet") from exc
+        warm_loaded = warm_start(model, init.get("model", {}))
+        if not warm_loaded:
+            raise TrainError(
+                f"init_from {cfg.init_from}: no encoder of a width-{cfg.width} net to start from"
+            )
         prior = init["state"]
         warm = {
             "prior_steps": prior["step"] + prior.get("prior_steps", 0),
             "prior_seconds": prior["seconds"] + prior.get("prior_seconds", 0.0),
+            "warm_tensors": warm_loaded,
         }
     else:
         warm = {"prior_steps": 0, "prior_seconds": 0.0}
@@ -271,7 +318,10 @@ def train(
         rgb, depth, lab = augment(rgb, depth, lab, batch_rng)
         x = torch.from_numpy(network_input(rgb, depth))
         y = torch.from_numpy(lab.astype(np.int64))
-        loss = F.cross_entropy(model(x), y, weight=weights)
+        logits = model(x)
+        loss = F.cross_entropy(logits, y, weight=weights)
+        if cfg.dice_weight > 0:
+            loss = loss + cfg.dice_weight * dice_loss(logits, y)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -286,7 +336,7 @@ def train(
         if end_of_epoch or out_of_time or state["step"] % 100 == 0:
             if (end_of_epoch or out_of_time) and len(held_idx):
                 cms = holdout_confusions(model, frames, held_idx, nc)
-                miou = float(np.nanmean(iou_from_confusion(cms[0.5])[1:]))
+                miou = target_miou(cms[0.5])
                 state["history"].append({"step": state["step"], "holdout_miou@0.5": miou})
                 log.info("epoch %d: held-out mean IoU %.3f", epoch + 1, miou)
                 if miou > state["best_miou"]:
