@@ -140,10 +140,14 @@ def split_scene_files(split: str) -> list[Path]:
         spec = get_spec(split)
     except ObjnavError as exc:
         raise EvalError(str(exc)) from exc
-    if spec.scenes == "materialise":
-        materialise_split(split, data_root())  # v2 val / test: houses made from the manifest
     d = scenes_dir(split)
-    files = sorted(d.glob("house_*.xml"))
+    if spec.scenes == "materialise":
+        # v2 val / test: houses made from the manifest; only the houses it lists (a directory
+        # may hold houses of an earlier freeze)
+        materialise_split(split, data_root())
+        files = sorted(d / f"house_{s}.xml" for s in spec.seeds())
+    else:
+        files = sorted(d.glob("house_*.xml"))
     if not files:
         raise EvalError(f"{d}: no house_*.xml for split {split!r}")
     return files
