@@ -183,9 +183,9 @@ def test_alias_bomb_exits_2_fast_and_small(tmp_path):
         "err = p.stderr.read()\n"
         "_, status, usage = os.wait4(p.pid, 0)\n"
         "sys.stderr.write(err)\n"
-        "print(os.waitstatus_to_exitcode(status), usage.ru_maxrss)\n"
+        "print(os.waitstatus_to_exitcode(status), usage.ru_maxrss,"
+        " usage.ru_utime + usage.ru_stime)\n"
     )
-    t0 = time.perf_counter()
     proc = subprocess.run(
         [
             sys.executable,
@@ -203,14 +203,16 @@ def test_alias_bomb_exits_2_fast_and_small(tmp_path):
         capture_output=True,
         text=True,
     )
-    elapsed = time.perf_counter() - t0
     stderr = proc.stderr
-    code, maxrss_kb = (int(v) for v in proc.stdout.split())
+    code_text, maxrss_text, cpu_text = proc.stdout.split()
+    code, maxrss_kb, cpu_s = int(code_text), int(maxrss_text), float(cpu_text)
     proc.returncode = code
     peak_mb = maxrss_kb / 1024
     assert proc.returncode == 2 and len(stderr.strip().splitlines()) == 1, stderr
     assert "YAML nodes" in stderr and len(stderr) < 300
-    assert elapsed < 5.0 and peak_mb < 500
+    # CPU seconds, not wall time: the expansion it guards against took 266 s of CPU, and a
+    # loaded machine must not fail this test by making the imports wait for a core
+    assert cpu_s < 5.0 and peak_mb < 500
     assert not (tmp_path / "r").exists()
 
 
@@ -420,7 +422,12 @@ def test_killing_the_parent_leaves_no_worker(tmp_path, mini_split, sig):
             break
         time.sleep(0.1)
     assert len(workers) == 2, "the pool never started"
-    time.sleep(1.0)  # let the workers pass their initializer
+    # kill while the workers run episodes (past their initializer), however loaded the machine:
+    # wait for the first finished episode rather than a fixed time
+    records = out / "episodes.jsonl"
+    while time.monotonic() < deadline and not (records.exists() and records.read_text().strip()):
+        time.sleep(0.1)
+    assert proc.poll() is None, "the run ended before it could be killed"
     proc.send_signal(sig)
     proc.wait(timeout=30)
     deadline = time.monotonic() + 10
