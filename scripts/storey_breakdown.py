@@ -2,7 +2,8 @@
 
 The episode records do not carry the episode's storey facts, so this joins each run's records
 with the episode file's `info` (`cross_storey`, `start_storey`) and the house's storey count
-from the scene metadata; 95% intervals as in the reports (Wilson for SR, bootstrap for SPL).
+from the scene metadata (the project's loader: sidecar, or derived from the MJCF); 95%
+intervals as in the reports (Wilson for SR, bootstrap for SPL).
 
     python scripts/storey_breakdown.py results/val/full results/val/frontier \
         --episodes episodes/val.json.gz [--out results/val/storeys.md]
@@ -18,6 +19,8 @@ import pandas as pd
 
 from objnav_mj.bench.stats import bootstrap_mean_interval, wilson_interval
 from objnav_mj.episodes.schema import load_episodes
+from objnav_mj.episodes.splits import resolve_scene_path
+from objnav_mj.scenes.derive import scene_metadata
 
 GROUPS = ("one-storey house", "two-storey, same storey", "two-storey, other storey")
 
@@ -34,9 +37,8 @@ def breakdown(run_dirs: list[Path], episodes_path: Path, scenes_root: Path) -> p
     storeys: dict[str, bool] = {}
     for ep in episodes.values():
         if ep.scene_id not in storeys:
-            sidecar = (scenes_root / ep.scene_id).with_suffix(".json")
-            meta = json.loads(sidecar.read_text()) if sidecar.is_file() else {}
-            storeys[ep.scene_id] = len(meta.get("storeys") or ()) > 1
+            meta = scene_metadata(resolve_scene_path(scenes_root, ep.scene_id))
+            storeys[ep.scene_id] = len(meta.storeys or ()) > 1
     rows = []
     for run in run_dirs:
         lines = (run / "episodes.jsonl").read_text().splitlines()

@@ -15,7 +15,7 @@ import math
 import numpy as np
 from shapely.geometry import Point, Polygon
 
-from objnav_mj.mj import mujoco
+from objnav_mj.sim.viewpoints import first_hits
 from objnav_mj.sim.world import World
 
 PIXEL_STRIDE = 4
@@ -42,24 +42,8 @@ def goal_visible_from_start(
     a full turn (within the depth range)."""
     scene, cfg = world.scene, world.config
     dirs = _ray_directions(world, stride or PIXEL_STRIDE)
-    n = len(dirs)
     eye = np.array([start_xyz[0], start_xyz[1], start_xyz[2] + cfg.camera_height])
-    geomid = np.full(n, -1, dtype=np.int32)
-    dist = np.zeros(n, dtype=np.float64)
-    mujoco.mj_multiRay(
-        scene.model,
-        scene.data,
-        eye,
-        dirs.reshape(-1),
-        None,
-        True,
-        scene.agent_body,
-        geomid,
-        dist,
-        None,
-        n,
-        cfg.max_depth,
-    )
+    geomid, dist = first_hits(scene, eye, dirs, cfg.max_depth)
     hit = geomid[(geomid >= 0) & (dist <= cfg.max_depth)]
     return bool(np.isin(scene.geom_instance[hit], list(instance_ids)).any())
 

@@ -111,14 +111,18 @@ def _validate_first(scenes_dir: Path) -> None:
             click.echo(f"WARN {rep.path}: {warning}", err=True)
 
 
-@click.command("verify-split")
-@click.argument("name")
-@click.option(
+data_root_option = click.option(
     "--root",
     type=click.Path(exists=True, file_okay=False, path_type=Path),
     default=None,
     help="Data root holding scenes/ and episodes/ [the repository].",
 )
+"""The --root of the commands that read a frozen split."""
+
+
+@click.command("verify-split")
+@click.argument("name")
+@data_root_option
 def verify_split(name: str, root: Path | None) -> None:
     """Recompute a split's sha256 sums; exit non-zero on any difference from the manifest."""
     from objnav_mj.episodes.splits import verify_split_files
@@ -171,12 +175,7 @@ def freeze_split(name: str, root: Path | None, workers: int) -> None:
 
 @click.command("split-stats")
 @click.argument("name")
-@click.option(
-    "--root",
-    type=click.Path(exists=True, file_okay=False, path_type=Path),
-    default=None,
-    help="Data root holding scenes/ and episodes/ [the repository].",
-)
+@data_root_option
 @click.option("--json", "as_json", is_flag=True, help="Print the figures as JSON.")
 def split_stats(name: str, root: Path | None, as_json: bool) -> None:
     """Print a split's house and episode figures (area, rooms, d0, visibility, storeys...)."""

@@ -57,6 +57,31 @@ def lattice_mask(grid: NavigableGrid, spacing: float) -> np.ndarray:
     return mask
 
 
+def first_hits(
+    scene: SimScene, eye: np.ndarray, directions: np.ndarray, cutoff: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """(geom id, distance) of the first geom each unit ray from `eye` hits within `cutoff`
+    (-1 where none), static geoms included and the agent's own body excluded."""
+    n = len(directions)
+    geomid = np.full(n, -1, dtype=np.int32)
+    dist = np.zeros(n, dtype=np.float64)
+    mujoco.mj_multiRay(
+        scene.model,
+        scene.data,
+        np.asarray(eye, dtype=np.float64),
+        np.ascontiguousarray(directions, dtype=np.float64).reshape(-1),
+        None,
+        True,
+        scene.agent_body,
+        geomid,
+        dist,
+        None,
+        n,
+        cutoff,
+    )
+    return geomid, dist
+
+
 def visible_from(
     scene: SimScene, eye: np.ndarray, targets: np.ndarray, instance_id: int, vfov: float
 ) -> bool:
@@ -68,23 +93,7 @@ def visible_from(
     if len(vec) == 0:
         return False
     vec = vec / np.linalg.norm(vec, axis=1, keepdims=True)
-    n = len(vec)
-    geomid = np.full(n, -1, dtype=np.int32)
-    dist = np.zeros(n, dtype=np.float64)
-    mujoco.mj_multiRay(
-        scene.model,
-        scene.data,
-        eye,
-        vec.reshape(-1),
-        None,
-        True,
-        scene.agent_body,
-        geomid,
-        dist,
-        None,
-        n,
-        50.0,
-    )
+    geomid, _ = first_hits(scene, eye, vec, 50.0)
     hit = geomid[geomid >= 0]
     return bool(np.any(scene.geom_instance[hit] == instance_id))
 
