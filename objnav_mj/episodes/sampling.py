@@ -187,17 +187,20 @@ def _scene_episodes(job: tuple) -> list[Episode]:
     if sampler == 1:
         return sample_scene_episodes(world, scene_id, per_scene, rng, sampling)
     v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
-    planned, rarest_first = plan if plan is not None else (None, None)
-    return sample_scene_episodes_v2(world, scene_id, per_scene, rng, v2, planned, rarest_first)
+    planned, rarest_first, strata = plan if plan is not None else (None, None, None)
+    return sample_scene_episodes_v2(
+        world, scene_id, per_scene, rng, v2, planned, rarest_first, strata
+    )
 
 
 def _with_category_plan(
     jobs: list[tuple], per_scene: int, seed: int, sampling: SamplingConfig | None
 ) -> list[tuple]:
     """The v2 jobs with each house's share of one split-wide category plan (category_plan.py),
-    from the instance counts in the houses' metadata; the plan draws from its own stream."""
+    from the instance counts in the houses' metadata, and, when the strata are weighted, of
+    the split's d0 strata quotas; each plan draws from its own stream."""
     from objnav_mj.episodes.category_plan import plan_categories
-    from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
+    from objnav_mj.episodes.sampling_v2 import SamplingConfigV2, strata_quotas
     from objnav_mj.scenes.derive import scene_metadata
 
     v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
@@ -227,4 +230,11 @@ def _with_category_plan(
     )
     totals = Counter(c for plan in plans for c in plan)
     rarest_first = sorted(v2.categories, key=lambda c: (totals[c], v2.categories.index(c)))
-    return [(*job[:-1], (plan, rarest_first)) for job, plan in zip(jobs, plans, strict=True)]
+    strata: list[list[int] | None] = [None] * len(jobs)  # equal shares: each house cycles
+    if v2.strata_weights is not None:
+        strata_rng = np.random.default_rng([seed, stable_hash("strata_plan", byteorder="little")])
+        strata = list(strata_quotas(v2, len(jobs), per_scene, strata_rng))
+    return [
+        (*job[:-1], (plan, rarest_first, house_strata))
+        for job, plan, house_strata in zip(jobs, plans, strata, strict=True)
+    ]

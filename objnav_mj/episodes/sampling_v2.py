@@ -33,7 +33,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
 from objnav_mj.episodes.sampling import scene_goals
@@ -63,6 +63,10 @@ class SamplingConfigV2(BaseModel):
             (20.0, 40.0),
         ]
     )
+    strata_weights: list[float] | None = None
+    """Relative share of each stratum. None (the 2.1 splits): equal shares, each house cycling
+    over the strata in a shuffled order. Given: a planned split deals exact split-wide quotas
+    to its houses, and a house sampled on its own draws its strata with these probabilities."""
     min_ratio: float = Field(1.2, ge=1.0)
     ratio_share: float = Field(0.6, ge=0.0, le=1.0)
     cross_storey_share: float = Field(0.4, ge=0.0, le=1.0)
@@ -75,6 +79,42 @@ class SamplingConfigV2(BaseModel):
     """Episodes of one house whose category it holds several times (planned splits)."""
     max_tries: int = Field(60, gt=0)
     check_plan: bool = True
+
+    @model_validator(mode="after")
+    def _weights_match_strata(self) -> SamplingConfigV2:
+        w = self.strata_weights
+        if w is not None and (len(w) != len(self.strata) or min(w) < 0 or sum(w) <= 0):
+            raise ValueError(
+                f"strata_weights {w} must give one weight >= 0 per stratum "
+                f"({len(self.strata)}), not all zero"
+            )
+        return self
+
+    def stratum_shares(self) -> np.ndarray:
+        """Each stratum's share of the episodes (sums to 1)."""
+        w = np.ones(len(self.strata)) if self.strata_weights is None else self.strata_weights
+        w = np.asarray(w, dtype=np.float64)
+        return w / w.sum()
+
+    plan_heuristic_weight: float = Field(1.5, ge=1.0)
+    """Weighted A* for the start's reachability check (it needs a path, not the shortest): 5-8x
+    fewer expansions in two-storey houses. The frozen val and mini episodes come out byte for
+    byte as with the exact search (1.0) that froze them."""
+
+
+def strata_quotas(
+    cfg: SamplingConfigV2, houses: int, count: int, rng: np.random.Generator
+) -> list[list[int]]:
+    """Each house's d0 strata (indices into `cfg.strata`): split-wide quotas from the strata
+    shares (largest remainder), shuffled and dealt `count` to a house, so the split's d0
+    histogram is the one asked for, whatever the house order."""
+    total = houses * count
+    exact = cfg.stratum_shares() * total
+    quota = np.floor(exact).astype(int)
+    for i in np.argsort(-(exact - quota), kind="stable")[: total - int(quota.sum())]:
+        quota[i] += 1
+    deck = np.repeat(np.arange(len(cfg.strata)), quota)[rng.permutation(total)]
+    return [[int(i) for i in deck[h * count : (h + 1) * count]] for h in range(houses)]
 
 
 def _cells_for(
@@ -118,10 +158,13 @@ def sample_scene_episodes_v2(
     sampling: SamplingConfigV2 | None = None,
     planned: list[str] | None = None,
     rarest_first: list[str] | None = None,
+    planned_strata: list[int] | None = None,
 ) -> list[Episode]:
     """`count` v2 episodes in one scene (`planned`: this house's categories from the split's
     category plan, one per episode; `rarest_first`: the categories by their planned share of
-    the split, smallest first, the order in which off-plan fallbacks are tried)."""
+    the split, smallest first, the order in which off-plan fallbacks are tried;
+    `planned_strata`: this house's d0 strata, indices into `sampling.strata`, from the split's
+    quotas)."""
     cfg = sampling or SamplingConfigV2()
     used: Counter = Counter()  # categories of this house's episodes so far
     goals = scene_goals(world, cfg.categories)
@@ -135,7 +178,16 @@ def sample_scene_episodes_v2(
     n_cross = int(round(cfg.cross_storey_share * count)) if two_storey else 0
     cross_plan = [True] * n_cross + [False] * (count - n_cross)
     cross_plan = [cross_plan[i] for i in rng.permutation(count)]
-    strata = [cfg.strata[i % len(cfg.strata)] for i in rng.permutation(max(count, len(cfg.strata)))]
+    if planned_strata is not None:
+        strata = [cfg.strata[i] for i in planned_strata]
+    elif cfg.strata_weights is None:
+        strata = [
+            cfg.strata[i % len(cfg.strata)] for i in rng.permutation(max(count, len(cfg.strata)))
+        ]
+    else:
+        strata = [
+            cfg.strata[i] for i in rng.choice(len(cfg.strata), size=count, p=cfg.stratum_shares())
+        ]
     n_ratio = int(math.ceil(cfg.ratio_share * count))
     ratio_plan = [i < n_ratio for i in rng.permutation(count)]
     stem = Path(scene_id).stem
@@ -234,7 +286,9 @@ def _sample_one(
             if goal_visible_from_start(world, (xy[0], xy[1], z), ids):
                 continue
             yaw = float(rng.uniform(-math.pi, math.pi))
-            if cfg.check_plan and not plan_actions(world, field, points, xy, yaw, world.config, z):
+            if cfg.check_plan and not plan_actions(
+                world, field, points, xy, yaw, world.config, z, cfg.plan_heuristic_weight
+            ):
                 continue
             if level:
                 log.info("%s %s: relaxed to rule set %d", scene_id, episode_id, level)

@@ -13,11 +13,14 @@ files still name scenes `<name>/house_<seed>.xml`; `resolve_scene_path` maps tho
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
 import os
 import shutil
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -213,7 +216,13 @@ def build_split(
     name: str, root: Path, spec: SplitSpec | None = None, workers: int = 1
 ) -> dict[str, Any]:
     """Regenerate a split's scenes and episodes under root and write its manifest
-    (`workers` processes sample the houses' episodes in parallel; the bytes do not change)."""
+    (`workers` processes sample the houses' episodes in parallel; the bytes do not change).
+
+    Everything is built in a temporary directory beside the split's and swapped in at the end,
+    under a lock: an interrupted freeze leaves the previous split whole, a house materialised
+    into the old directory meanwhile cannot leak into the new split, and a second freeze of
+    the same split at once is refused.
+    """
     from objnav_mj.episodes.sampling import generate_episodes_for_dir
     from objnav_mj.episodes.schema import save_episodes
     from objnav_mj.scenes.version import GENERATOR_VERSIONS
@@ -221,38 +230,75 @@ def build_split(
     spec = spec or get_spec(name)
     root = Path(root)
     scene_dir = root / "scenes" / name
-    if scene_dir.exists():
-        shutil.rmtree(scene_dir)
-    scene_dir.mkdir(parents=True)
-    for seed in spec.seeds():
-        _write_house(seed, scene_dir, spec.scene_generator)
-    episodes = generate_episodes_for_dir(
-        scene_dir,
-        spec.episodes_per_scene,
-        spec.episode_seed,
-        scenes_root=root / "scenes",
-        sampler=spec.episode_sampler,
-        scene_id_dir=scene_ids_dir(name, spec),
-        workers=workers,
-    )
-    version = EPISODE_GENERATOR_VERSIONS[spec.episode_sampler]
     ep_path = root / "episodes" / f"{name}.json.gz"
-    save_episodes(episodes, ep_path, extra={"episode_generator_version": version})
-    manifest = {
-        "manifest_version": MANIFEST_VERSION,
-        "split": name,
-        "scene_generator_version": GENERATOR_VERSIONS[spec.scene_generator],
-        "episode_generator_version": version,
-        "scene_seeds": spec.seeds(),
-        "episode_seed": spec.episode_seed,
-        "episodes_per_scene": spec.episodes_per_scene,
-        "num_scenes": len(spec.seeds()),
-        "num_episodes": len(episodes),
-        "files": {p.relative_to(root).as_posix(): sha256_file(p) for p in split_files(root, name)},
-    }
-    path = manifest_path(root, name)
-    path.write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    scene_dir.parent.mkdir(parents=True, exist_ok=True)
+    ep_path.parent.mkdir(parents=True, exist_ok=True)
+    with _freeze_lock(root, name):
+        tmp = Path(tempfile.mkdtemp(dir=scene_dir.parent, prefix=f".freeze-{name}-"))
+        tmp_ep = ep_path.with_name(f".{tmp.name}.json.gz")
+        try:
+            for seed in spec.seeds():
+                _write_house(seed, tmp, spec.scene_generator)
+            episodes = generate_episodes_for_dir(
+                tmp,
+                spec.episodes_per_scene,
+                spec.episode_seed,
+                scenes_root=root / "scenes",
+                sampler=spec.episode_sampler,
+                scene_id_dir=scene_ids_dir(name, spec),
+                workers=workers,
+            )
+            version = EPISODE_GENERATOR_VERSIONS[spec.episode_sampler]
+            save_episodes(episodes, tmp_ep, extra={"episode_generator_version": version})
+            files = {
+                f"scenes/{name}/{p.relative_to(tmp).as_posix()}": sha256_file(p)
+                for p in sorted(tmp.rglob("*"))
+                if p.is_file()
+            }
+            files[ep_path.relative_to(root).as_posix()] = sha256_file(tmp_ep)
+            manifest = {
+                "manifest_version": MANIFEST_VERSION,
+                "split": name,
+                "scene_generator_version": GENERATOR_VERSIONS[spec.scene_generator],
+                "episode_generator_version": version,
+                "scene_seeds": spec.seeds(),
+                "episode_seed": spec.episode_seed,
+                "episodes_per_scene": spec.episodes_per_scene,
+                "num_scenes": len(spec.seeds()),
+                "num_episodes": len(episodes),
+                "files": dict(sorted(files.items())),
+            }
+            old = scene_dir.with_name(f"{tmp.name}-old")
+            if scene_dir.exists():
+                os.replace(scene_dir, old)
+            os.replace(tmp, scene_dir)
+            os.replace(tmp_ep, ep_path)
+            path = manifest_path(root, name)
+            tmp_manifest = path.with_name(f".{path.name}.tmp")
+            tmp_manifest.write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+            os.replace(tmp_manifest, path)
+            shutil.rmtree(old, ignore_errors=True)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+            tmp_ep.unlink(missing_ok=True)
     return manifest
+
+
+@contextmanager
+def _freeze_lock(root: Path, name: str) -> Iterator[None]:
+    """An exclusive lock on one split's freeze (a lock file under episodes/)."""
+    lock = Path(root) / "episodes" / f".{name}.freeze.lock"
+    with open(lock, "w") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise SplitError(
+                f"{lock}: another freeze-split of {name!r} is running under this root"
+            ) from None
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
 
 
 def verify_split_files(name: str, root: Path, materialise: bool = True) -> list[str]:

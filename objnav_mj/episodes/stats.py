@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
+from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
 from objnav_mj.episodes.schema import Episode
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.world import World
@@ -110,13 +111,16 @@ def split_statistics(
     }
 
 
-D0_STRATA_EDGES = (3.0, 6.0, 9.0, 12.0, 15.0, 20.0)
-"""Edges of the d0 bins that split-stats counts (the v2 sampler's default strata)."""
+def d0_strata_edges() -> tuple[float, ...]:
+    """Edges of the d0 bins that split-stats counts: the v2 sampler's minimum and the lower
+    edges of its default strata (so relaxed starts below the first stratum show up)."""
+    cfg = SamplingConfigV2()
+    return tuple(sorted({cfg.min_geodesic, *(lo for lo, _ in cfg.strata)}))
 
 
 def _strata_counts(d0: list[float]) -> dict[str, int]:
-    """Episodes per d0 bin: under 3 m, 3-6, 6-9, 9-12, 12-15, 15-20, 20 m and over."""
-    edges = D0_STRATA_EDGES
+    """Episodes per d0 bin (d0_strata_edges), with one bin below and one above them."""
+    edges = d0_strata_edges()
     labels = [f"<{edges[0]:g}"]
     labels += [f"{a:g}-{b:g}" for a, b in zip(edges, edges[1:], strict=False)]
     labels += [f">={edges[-1]:g}"]

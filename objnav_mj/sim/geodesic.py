@@ -126,6 +126,9 @@ class StoreyGeodesics:
     ) -> None:
         self.grids = grids
         self.lookups = [FieldLookup(g) for g in grids]
+        # (row, col, z) -> storeys standing there; z takes few values (surface tops), and the
+        # oracle's and sampler's searches ask the same cell again and again
+        self._here: dict[tuple[int, int, float], tuple[int, ...]] = {}
         self.speed = []
         for g in grids:
             sp = np.ones(g.shape)
@@ -190,13 +193,17 @@ class StoreyGeodesics:
         c = math.floor((float(xy[0]) - g0.origin[0]) / g0.cell_size)
         rows, cols = g0.shape
         if 0 <= r < rows and 0 <= c < cols:
-            here = []
-            for k, g in enumerate(self.grids):
-                dz = abs(float(g.height[r, c]) - z)
-                if dz <= tol and g.navigable[r, c]:
-                    here.append((dz, k))
-            if here:
-                return [k for _, k in sorted(here)]
+            key = (r, c, float(z))
+            found = self._here.get(key)
+            if found is None:
+                here = []
+                for k, g in enumerate(self.grids):
+                    dz = abs(float(g.height[r, c]) - z)
+                    if dz <= tol and g.navigable[r, c]:
+                        here.append((dz, k))
+                found = self._here[key] = tuple(k for _, k in sorted(here))
+            if found:
+                return list(found)
         near = []
         for k, lookup in enumerate(self.lookups):
             nc = lookup.nearest_cell(xy)

@@ -83,10 +83,16 @@ def plan_actions(
     heading: float,
     cfg: Any,
     z: float | None = None,
+    heuristic_weight: float = 1.0,
 ) -> list[tuple[Action, tuple[float, float, float], float]]:
     """A* over (position, feet height, heading index) from a pose to any pose within the
     success distance of a goal view point (`goals.distance(xy, z)`); returns
-    [(action, (x, y, z) after, heading after), ...] ([] if none)."""
+    [(action, (x, y, z) after, heading after), ...] ([] if none).
+
+    `heuristic_weight` > 1 is weighted A*: a path at most that many times the shortest, found
+    with far fewer expansions (the lattice of 0.25 m steps at 12 headings reaches nearly every
+    grid cell, so the exact search expands a wide band around the path). The oracle keeps 1;
+    a check that only needs some path (the episode sampler) may inflate it."""
     grid = world.grid
     surfaces = world.surfaces
     rows, cols = grid.shape
@@ -127,7 +133,7 @@ def plan_actions(
 
     sx, sy = float(position[0]), float(position[1])
     sz = float(world.storey_z(0) if z is None else z)
-    h = heuristic(sx, sy, sz)
+    h = heuristic(sx, sy, sz) * heuristic_weight
     if not math.isfinite(h):
         return []
     counter = 0
@@ -167,7 +173,9 @@ def plan_actions(
                 parent[mkey] = key
                 pose_of[mkey] = (mx, my, mzz, mk, action)
                 counter += 1
-                heapq.heappush(frontier, (ng + hm, counter, ng, (mx, my, mzz, mk)))
+                heapq.heappush(
+                    frontier, (ng + heuristic_weight * hm, counter, ng, (mx, my, mzz, mk))
+                )
     return []
 
 

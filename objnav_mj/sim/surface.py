@@ -12,6 +12,7 @@ as in v1.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -24,6 +25,8 @@ from objnav_mj.sim.footprint import geom_footprint
 _FLOOR_RE = re.compile(r"^floor_s(?P<k>\d+)_")
 _STAIR_RE = re.compile(r"^stairs_(?P<n>\d+)_(?P<part>[a-z]+)")
 _EPS = 1e-6
+_BUCKET = 0.5  # metres: side of the square buckets of the surface index
+_BUCKET_MARGIN = 0.01  # metres: a polygon's box grows by this (points within _EPS of an edge)
 
 
 def walkable_kind(name: str) -> tuple[str, int] | None:
@@ -71,15 +74,26 @@ class SurfaceMap:
     flat_z: float | None = None  # set for one-storey scenes without stairs (v1)
 
     def __post_init__(self) -> None:
-        # every polygon padded to the same vertex count (a repeated vertex adds a zero-length
-        # edge, whose cross product is 0), so one array expression tests all surfaces
-        k = max((len(w.polygon) for w in self.walkables), default=1)
-        pts = [
-            np.vstack([w.polygon] + [w.polygon[-1:]] * (k - len(w.polygon))) for w in self.walkables
-        ]
-        self._p = np.array(pts).reshape(-1, k, 2)
-        self._d = np.roll(self._p, -1, axis=1) - self._p
-        self._top = np.array([w.top for w in self.walkables])
+        # the same test, per point, over the few surfaces whose box covers a bucket of the
+        # plane: the oracle's and the sampler's searches call surface_at per search node, where
+        # the array expression's overhead dominated (the arithmetic is the same, so the same
+        # floats come out)
+        self._edges: list[list[tuple[float, float, float, float]]] = []
+        self._buckets: dict[tuple[int, int], list[int]] = {}
+        for i, w in enumerate(self.walkables):
+            poly = [(float(x), float(y)) for x, y in w.polygon]
+            self._edges.append(
+                [
+                    (x0, y0, x1 - x0, y1 - y0)
+                    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1], strict=True)
+                ]
+            )
+            lo = np.floor((w.polygon.min(axis=0) - _BUCKET_MARGIN) / _BUCKET).astype(int)
+            hi = np.floor((w.polygon.max(axis=0) + _BUCKET_MARGIN) / _BUCKET).astype(int)
+            for bx in range(lo[0], hi[0] + 1):
+                for by in range(lo[1], hi[1] + 1):
+                    self._buckets.setdefault((bx, by), []).append(i)
+        self._tops = [float(w.top) for w in self.walkables]
 
     @property
     def flat(self) -> bool:
@@ -90,13 +104,14 @@ class SurfaceMap:
         """Height the agent stands at over (x, y) coming from height z (None: cannot stand)."""
         if self.flat_z is not None:
             return self.flat_z
-        near = np.abs(self._top - z) <= MAX_STEP_UP + _EPS
-        if not near.any():
-            return None
-        p, d = self._p[near], self._d[near]
-        cross = d[..., 0] * (y - p[..., 1]) - d[..., 1] * (x - p[..., 0])
-        inside = (cross >= -_EPS).all(axis=1)
-        return float(self._top[near][inside].max()) if inside.any() else None
+        best = None
+        for i in self._buckets.get((math.floor(x / _BUCKET), math.floor(y / _BUCKET)), ()):
+            top = self._tops[i]
+            if abs(top - z) > MAX_STEP_UP + _EPS or (best is not None and top <= best):
+                continue
+            if all(dx * (y - y0) - dy * (x - x0) >= -_EPS for x0, y0, dx, dy in self._edges[i]):
+                best = top
+        return best
 
     def storey_of(self, z: float) -> int:
         """Storey whose floor height is nearest to z (on stairs: the nearer end)."""

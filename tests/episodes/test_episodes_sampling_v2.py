@@ -88,3 +88,49 @@ def test_v2_sampler_falls_back_to_the_rarest_planned_category(world):
     )
     got = Counter(e.object_category for e in episodes)
     assert got["toilet"] == 1 and got["sofa"] == 1 and got["bed"] == 1
+
+
+def test_strata_quotas_give_the_split_its_d0_histogram_exactly():
+    from objnav_mj.episodes.sampling_v2 import strata_quotas
+
+    cfg = SamplingConfigV2(strata_weights=[1, 2, 2, 2, 1.5, 0])
+    per_house = strata_quotas(cfg, houses=60, count=5, rng=np.random.default_rng(0))
+    assert len(per_house) == 60 and all(len(h) == 5 for h in per_house)
+    counts = Counter(i for house in per_house for i in house)
+    # 300 episodes in shares 1 : 2 : 2 : 2 : 1.5 : 0 (largest remainder)
+    assert [counts[i] for i in range(6)] == [35, 71, 71, 70, 53, 0]
+    again = strata_quotas(cfg, houses=60, count=5, rng=np.random.default_rng(0))
+    assert again == per_house
+    # equal weights: one sixth each
+    default = strata_quotas(
+        SamplingConfigV2(strata_weights=[1] * 6), 60, 5, np.random.default_rng(1)
+    )
+    assert set(Counter(i for h in default for i in h).values()) == {50}
+
+
+def test_strata_weights_must_match_the_strata():
+    with pytest.raises(ValueError, match="one weight >= 0 per stratum"):
+        SamplingConfigV2(strata_weights=[1.0, 2.0])
+    with pytest.raises(ValueError, match="not all zero"):
+        SamplingConfigV2(strata_weights=[0] * 6)
+
+
+@pytest.mark.slow
+def test_v2_sampler_takes_its_planned_strata(world):
+    """Given the split's strata for this house, episode j starts in stratum planned[j], or in a
+    shorter one when its category has no valid start there (the relaxation order). Same-storey
+    starts here lie 3-9 m from a goal (cross-storey ones further, so they are left out)."""
+    cfg = SamplingConfigV2(
+        check_plan=False, cross_storey_share=0.0, strata=[(3.0, 5.0), (5.0, 7.0), (7.0, 9.0)]
+    )
+    planned = [0, 0, 1, 1, 2]
+    episodes = sample_scene_episodes_v2(
+        world, SCENE_ID, 5, np.random.default_rng(4), cfg, planned_strata=planned
+    )
+    assert [e.episode_id[-1] for e in episodes] == list("01234")
+    exact = 0
+    for e, k in zip(episodes, planned, strict=True):
+        lo, hi = cfg.strata[k]
+        assert 3.0 <= e.info["geodesic_distance"] < hi
+        exact += e.info["geodesic_distance"] >= lo
+    assert exact >= 4

@@ -155,3 +155,42 @@ def test_mini_v2_has_a_two_storey_house_and_cross_storey_episodes():
     assert len(episodes) == 10
     assert all(e.info["geodesic_distance"] >= 3.0 for e in episodes)
     assert sum(e.info["cross_storey"] for e in episodes) >= 1
+
+
+def test_an_interrupted_freeze_leaves_the_previous_split_whole(tmp_path, monkeypatch):
+    """A freeze builds beside the split and swaps it in at the end: a crash in the middle (here
+    in the episode sampler) keeps every file of the split frozen before, and no temporary
+    directory behind."""
+    import objnav_mj.episodes.sampling as sampling
+    from objnav_mj.episodes.splits import SplitSpec
+
+    spec = SplitSpec(scene_seeds="9000", episodes_per_scene=2, episode_seed=5)
+    build_split("tiny", tmp_path, spec)
+    before = {p: p.read_bytes() for p in split_files(tmp_path, "tiny")}
+    manifest = (tmp_path / "episodes" / "tiny.manifest.json").read_bytes()
+
+    def crash(*args, **kwargs):
+        raise RuntimeError("killed while sampling")
+
+    monkeypatch.setattr(sampling, "generate_episodes_for_dir", crash)
+    with pytest.raises(RuntimeError, match="killed while sampling"):
+        build_split("tiny", tmp_path, spec.model_copy(update={"episode_seed": 6}))
+    assert {p: p.read_bytes() for p in split_files(tmp_path, "tiny")} == before
+    assert (tmp_path / "episodes" / "tiny.manifest.json").read_bytes() == manifest
+    leftovers = [p.name for p in (tmp_path / "scenes").iterdir() if p.name.startswith(".")]
+    assert leftovers == [] and verify_split_files("tiny", tmp_path, materialise=False) == []
+
+
+def test_a_second_freeze_of_the_same_split_is_refused_while_one_runs(tmp_path):
+    import fcntl
+
+    from objnav_mj.episodes.splits import SplitSpec
+
+    (tmp_path / "episodes").mkdir()
+    lock = tmp_path / "episodes" / ".tiny.freeze.lock"
+    with open(lock, "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)  # what a running freeze holds
+        spec = SplitSpec(scene_seeds="9000", episodes_per_scene=2, episode_seed=5)
+        with pytest.raises(SplitError, match="another freeze-split of 'tiny' is running"):
+            build_split("tiny", tmp_path, spec)
+    assert not (tmp_path / "scenes" / "tiny").exists()

@@ -189,3 +189,66 @@ def test_navigable_at_checks_the_start_storey(two):
     assert not two.navigable_at(np.array([3.0, STAIR_Y]), 3.0)
     assert not two.navigable_at(np.array([4.0, 4.0]), 0.0)
     assert two.navigable_at(np.array([4.0, 4.0]), 3.0)
+
+
+def _surface_by_formula(world: World, x: float, y: float, z: float) -> float | None:
+    """The walkable-surface rule written out over every surface (no index): the highest top
+    within MAX_STEP_UP of z whose polygon holds (x, y)."""
+    best = None
+    for w in world.surfaces.walkables:
+        if abs(w.top - z) > MAX_STEP_UP + 1e-6:
+            continue
+        p = w.polygon
+        d = np.roll(p, -1, axis=0) - p
+        if (d[:, 0] * (y - p[:, 1]) - d[:, 1] * (x - p[:, 0]) >= -1e-6).all():
+            best = w.top if best is None else max(best, w.top)
+    return best
+
+
+def test_indexed_surface_lookup_agrees_with_the_rule_everywhere(two):
+    rng = np.random.default_rng(7)
+    lo = np.min([w.polygon.min(axis=0) for w in two.surfaces.walkables], axis=0) - 0.3
+    hi = np.max([w.polygon.max(axis=0) for w in two.surfaces.walkables], axis=0) + 0.3
+    heights = sorted({w.top for w in two.surfaces.walkables}) + [1.234]
+    xs = rng.uniform(lo, hi, size=(3000, 2))
+    # points on the polygons' own edges and corners, where the bucket borders matter
+    corners = np.concatenate([w.polygon for w in two.surfaces.walkables])
+    xs = np.concatenate([xs, corners, (corners + np.roll(corners, -1, axis=0)) / 2])
+    found = 0
+    for x, y in xs:
+        z = heights[int(rng.integers(len(heights)))]
+        expected = _surface_by_formula(two, float(x), float(y), z)
+        assert two.surfaces.surface_at(float(x), float(y), z) == expected, (x, y, z)
+        found += expected is not None
+    assert found > 500  # the sample hits floors and treads, not only empty space
+
+
+def test_storeys_at_gives_the_same_answer_when_asked_again(two):
+    fresh = World(XML, SimConfig()).storeys
+    rng = np.random.default_rng(3)
+    for _ in range(400):
+        xy = rng.uniform([0.0, 0.0], [8.0, 6.0])
+        z = float(rng.choice([0.0, 1.5, 3.0]))
+        first = fresh.storeys_at(xy, z)
+        assert fresh.storeys_at(xy, z) == first == two.storeys.storeys_at(xy, z)
+
+
+def _plan_length(plan: list) -> float:
+    return sum(1 for action, _, _ in plan if action == Action.MOVE_FORWARD) * 0.25
+
+
+@pytest.mark.parametrize("category,start", [("bed", (6.5, 3.0, 0.0)), ("sofa", (2.0, 2.0, 3.0))])
+def test_weighted_search_finds_a_path_within_its_bound(two, category, start):
+    from objnav_mj.sim.env import GoalPoints
+    from objnav_mj.sim.oracle import plan_actions
+
+    goals = scene_goals(two, [category])[category]
+    points = GoalPoints(np.concatenate([np.asarray(g.view_points) for g in goals]))
+    field = two.category_field(category)
+    args = (two, field, points, np.array(start[:2]), 0.3, two.config, start[2])
+    exact = plan_actions(*args)
+    weighted = plan_actions(*args, heuristic_weight=2.0)
+    assert exact and weighted
+    # both end at a goal, on the goal's storey, and the weighted path is at most 2x as long
+    assert two.storey_of(weighted[-1][1][2]) == two.storey_of(exact[-1][1][2])
+    assert _plan_length(exact) <= _plan_length(weighted) <= 2.0 * _plan_length(exact)
