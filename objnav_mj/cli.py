@@ -35,6 +35,7 @@ TOP_COMMANDS = {
     "build-detector-data": "objnav_mj.perception.commands:build_detector_data",
     "train-detector": "objnav_mj.perception.commands:train_detector",
     "eval-detector": "objnav_mj.perception.commands:eval_detector",
+    "tune-detector": "objnav_mj.perception.commands:tune_detector",
 }
 
 

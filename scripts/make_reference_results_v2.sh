@@ -30,6 +30,8 @@ done
 objnav-bench compare "${runs[@]}" \
   --title "v2 val (300 episodes): full agent (offline prior scorer) vs baselines" \
   --out "${dest}" > /dev/null
-python scripts/storey_breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
+python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
   --out "${dest}/storeys.md" > /dev/null
-echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, <agent>/report/)"
+python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz --by d0 \
+  --out "${dest}/d0.md" > /dev/null
+echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"

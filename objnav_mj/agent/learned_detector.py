@@ -133,13 +133,18 @@ class LearnedDetector:
         if names != ["depth", "rgb"]:
             raise LearnedDetectorError(f"{self.model_path}: inputs {names}, want depth and rgb")
 
-    def label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(label index h x w uint8, its probability h x w) at the network's resolution;
-        pixels whose best class is under the operating threshold are background (0)."""
+    def raw_label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(best class h x w uint8, its probability h x w) at the network's resolution, before
+        the operating threshold."""
         c = self.card
         small_rgb, small_depth = prepare_frame(rgb, depth, c.input_width, c.input_height)
         label, conf = self.session.run(None, {"rgb": small_rgb[None], "depth": small_depth[None]})
-        label, conf = label[0], conf[0]
+        return label[0], conf[0]
+
+    def label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(label index h x w uint8, its probability h x w) at the network's resolution;
+        pixels whose best class is under the operating threshold are background (0)."""
+        label, conf = self.raw_label_map(rgb, depth)
         label[conf < self.threshold] = 0
         return label, conf
 
@@ -147,24 +152,39 @@ class LearnedDetector:
         """One detection per connected region of a category (rng unused: deterministic)."""
         del rng
         label, conf = self.label_map(obs.rgb, obs.depth)
-        h, w = obs.depth.shape
-        out: list[Detection] = []
-        for k in np.unique(label).tolist():
-            if k == 0:
+        return region_detections(
+            label, conf, self.card.labels, self.card.min_region_px, obs.depth.shape
+        )
+
+
+def region_detections(
+    label: np.ndarray,
+    conf: np.ndarray,
+    labels: tuple[str, ...],
+    min_region_px: int,
+    shape: tuple[int, ...],
+) -> list[Detection]:
+    """Every 8-connected region of one non-background label with >= `min_region_px` pixels, as
+    a Detection: its mask upsampled (nearest) to `shape` (h, w), its confidence the region's
+    mean probability."""
+    h, w = int(shape[0]), int(shape[1])
+    out: list[Detection] = []
+    for k in np.unique(label).tolist():
+        if k == 0:
+            continue
+        n, comp, stats, _ = cv2.connectedComponentsWithStats(
+            (label == k).astype(np.uint8), connectivity=8
+        )
+        for j in range(1, n):
+            if stats[j, cv2.CC_STAT_AREA] < min_region_px:
                 continue
-            n, comp, stats, _ = cv2.connectedComponentsWithStats(
-                (label == k).astype(np.uint8), connectivity=8
-            )
-            for j in range(1, n):
-                if stats[j, cv2.CC_STAT_AREA] < self.card.min_region_px:
-                    continue
-                region = comp == j
-                big = cv2.resize(region.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST)
-                out.append(
-                    Detection(
-                        category=self.card.labels[k],
-                        confidence=float(conf[region].mean()),
-                        mask=big.astype(bool),
-                    )
+            region = comp == j
+            big = cv2.resize(region.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST)
+            out.append(
+                Detection(
+                    category=labels[k],
+                    confidence=float(conf[region].mean()),
+                    mask=big.astype(bool),
                 )
-        return out
+            )
+    return out

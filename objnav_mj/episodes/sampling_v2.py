@@ -4,15 +4,16 @@ Per episode, in this order:
 
 - goal category: the house's share of the split-wide category plan (category_plan.py:
   balanced categories, as many single-instance episodes as the houses allow), the cross-storey
-  episodes choosing first among the categories whose instances stand on one storey; when a
-  planned category has no valid start, the split's least planned categories first; without a
+  episodes choosing first among the categories whose instances stand on one storey; when no
+  planned category left has a valid start, the house's single-instance categories, then the
+  split's least planned categories first; without a
   plan, the categories used least so far in this house, a single-instance one counting one use
   fewer, ties broken by the scene's random generator.
   Given the plan, each house is sampled on its own, so houses can run in parallel;
 - d0 stratum: cycled over a shuffled list of `strata` (geodesic metres to the nearest goal view
-  point; every bin is >= `min_geodesic` = 3 m; six bins, one sixth of the episodes under 6 m:
-  measured on train houses, a random walk with the detector solves about 80% of those and
-  almost none beyond 7 m, so this share bounds what a random walk can reach);
+  point; every bin is >= `min_geodesic` = 3 m; six bins, one sixth of the episodes under 6 m,
+  where a random walk with the detector succeeds most: about half of them on train and val
+  houses; `strata_weights` changes the shares);
 - in a house with two storeys, `cross_storey_share` of its episodes start on a storey where no
   goal instance is (every goal on the other storey); the others start on a storey with one;
 - a start cell on a storey's floor (not on stairs) in the stratum, collision-free under MuJoCo,
@@ -199,8 +200,14 @@ def sample_scene_episodes_v2(
         fallback = _category_order(goals, used, rng)
         first = sorted(set(remaining), key=fallback.index)
         rest = [c for c in fallback if c not in first]
-        if rarest_first:  # off the plan, keep the split balanced: its rarest categories first
-            rest.sort(key=lambda c: rarest_first.index(c) if c in rarest_first else len(goals))
+        if rarest_first:  # off the plan: single-instance categories of this house first (the
+            # plan maximised them), then the split's rarest, to keep it balanced
+            rest.sort(
+                key=lambda c: (
+                    len(goals[c]) != 1,
+                    rarest_first.index(c) if c in rarest_first else len(goals),
+                )
+            )
         order = first + rest
         if cross:  # a category whose instances all stand on one storey, started elsewhere
             order = [c for c in order if len(goal_storeys[c]) == 1] or order

@@ -118,14 +118,23 @@ def d0_strata_edges() -> tuple[float, ...]:
     return tuple(sorted({cfg.min_geodesic, *(lo for lo, _ in cfg.strata)}))
 
 
-def _strata_counts(d0: list[float]) -> dict[str, int]:
-    """Episodes per d0 bin (d0_strata_edges), with one bin below and one above them."""
+def d0_stratum_labels() -> list[str]:
+    """Names of the d0 bins (d0_strata_edges), with one bin below and one above them."""
     edges = d0_strata_edges()
     labels = [f"<{edges[0]:g}"]
     labels += [f"{a:g}-{b:g}" for a, b in zip(edges, edges[1:], strict=False)]
-    labels += [f">={edges[-1]:g}"]
-    bins = np.digitize(np.asarray(d0, dtype=np.float64), edges)
-    return {label: int((bins == i).sum()) for i, label in enumerate(labels)}
+    return labels + [f">={edges[-1]:g}"]
+
+
+def d0_stratum_label(d0: float) -> str:
+    """The d0 bin one episode falls in."""
+    return d0_stratum_labels()[int(np.digitize(d0, d0_strata_edges()))]
+
+
+def _strata_counts(d0: list[float]) -> dict[str, int]:
+    """Episodes per d0 bin (d0_stratum_labels)."""
+    bins = np.digitize(np.asarray(d0, dtype=np.float64), d0_strata_edges())
+    return {label: int((bins == i).sum()) for i, label in enumerate(d0_stratum_labels())}
 
 
 def format_statistics(name: str, stats: dict[str, Any]) -> str:

@@ -1,4 +1,5 @@
-"""CLI commands of the learned detector: build-detector-data, train-detector, eval-detector."""
+"""CLI commands of the learned detector: build-detector-data, train-detector, eval-detector,
+tune-detector."""
 
 from __future__ import annotations
 
@@ -228,3 +229,55 @@ def eval_detector(
     if out is not None:
         write_result(result, out)
     click.echo(markdown_table(result))
+
+
+def _floats(text: str) -> tuple[float, ...]:
+    return tuple(float(t) for t in text.split(",") if t.strip())
+
+
+@click.command("tune-detector")
+@click.option("--model", "model_path", type=click.Path(path_type=Path, dir_okay=False))
+@click.option("--frames-per-house", type=int, default=30, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--thresholds", default="0.4,0.5,0.6,0.7", show_default=True)
+@click.option("--min-regions", default="4,8,16,32", show_default=True, help="pixels at 160x120")
+@click.option("--min-recall", type=float, default=0.6, show_default=True)
+@click.option("--write", is_flag=True, help="store the chosen point in the model card")
+def tune_detector(
+    model_path: Path | None,
+    frames_per_house: int,
+    seed: int,
+    thresholds: str,
+    min_regions: str,
+    min_recall: float,
+    write: bool,
+) -> None:
+    """Operating point (threshold, smallest region) on the training run's held-out train
+    houses: best mean target IoU with every target's recall within 3 m >= --min-recall."""
+    from objnav_mj.perception.operating_point import tune_operating_point, write_operating_point
+
+    try:
+        if frames_per_house < 2:
+            raise ValueError("--frames-per-house must be >= 2")
+        ts = _floats(thresholds)
+        ms = tuple(int(v) for v in _floats(min_regions))
+        if not ts or not ms or min(ts) <= 0 or max(ts) >= 1 or min(ms) < 1:
+            raise ValueError("--thresholds in (0, 1) and --min-regions >= 1, comma-separated")
+        result = tune_operating_point(model_path, frames_per_house, seed, ts, ms, min_recall)
+    except (ObjnavError, ValueError) as exc:
+        _fail(exc)
+    click.echo("| threshold | min_region_px | mean_mask_iou | min_recall_within_3m |")
+    click.echo("|---|---|---|---|")
+    for r in result["grid"]:
+        click.echo(
+            f"| {r['threshold']:g} | {r['min_region_px']} | {r['mean_mask_iou']} | "
+            f"{r['min_recall_within_3m']} |"
+        )
+    c = result["chosen"]
+    click.echo(
+        f"chosen: threshold {c['threshold']:g}, min_region_px {c['min_region_px']} "
+        f"(held-out train houses {result['houses'][0]}..{result['houses'][-1]}, "
+        f"{len(result['houses'])} houses x {frames_per_house} frames)"
+    )
+    if write:
+        click.echo(f"wrote {write_operating_point(model_path, result)}")

@@ -15,6 +15,7 @@ Figures per target category, at the camera's full resolution:
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -153,6 +154,67 @@ def split_scene_files(split: str) -> list[Path]:
     return files
 
 
+@dataclass(frozen=True)
+class EvalFrame:
+    """One evaluation frame at the camera's full resolution, with its ground truth."""
+
+    house: int
+    index: int  # frame number over the whole evaluation (seeds the noisy detectors)
+    rgb: np.ndarray
+    depth: np.ndarray
+    semantic: np.ndarray
+    categories: dict[int, str]
+
+
+def eval_frames(
+    files: list[Path], frames_per_house: int, seed: int, progress: bool = True
+) -> Iterator[EvalFrame]:
+    """The evaluation pose sampler's frames of each house (`default_rng([seed, house])`)."""
+    from tqdm import tqdm
+
+    from objnav_mj.perception.frames import render_pose, sample_poses
+    from objnav_mj.sim.config import SimConfig
+    from objnav_mj.sim.renderer import EgoRenderer
+    from objnav_mj.sim.world import World
+
+    cfg = SimConfig()
+    renderer = EgoRenderer(cfg.width, cfg.height, cfg.min_depth, cfg.max_depth)
+    bar = tqdm(total=len(files) * frames_per_house, unit="frame", disable=not progress)
+    try:
+        for xml in files:
+            world = World(xml, cfg)
+            renderer.set_scene(world.scene)
+            house = int(xml.stem.split("_")[-1])
+            rng = np.random.default_rng([seed, house])
+            cats = dict(world.scene.instance_category)
+            for pose in sample_poses(world, rng, frames_per_house, cfg):
+                rgb, depth, semantic = render_pose(world, renderer, pose)
+                yield EvalFrame(house, bar.n, rgb, depth, semantic, cats)
+                bar.update(1)
+    finally:
+        bar.close()
+        renderer.close()
+
+
+def frame_observation(frame: EvalFrame, privileged: bool) -> Observation:
+    """The frame as an agent observation; without privilege `semantic` is all -1."""
+    from objnav_mj.sim.config import SimConfig
+
+    cfg = SimConfig()
+    intr = CameraIntrinsics(cfg.width, cfg.height, cfg.hfov, cfg.min_depth, cfg.max_depth)
+    return Observation(
+        rgb=frame.rgb,
+        depth=frame.depth,
+        semantic=frame.semantic if privileged else np.full(frame.depth.shape, -1, np.int32),
+        gps=np.zeros(2, np.float32),
+        compass=0.0,
+        objectgoal=TARGET_CATEGORIES[0],
+        intrinsics=intr,
+        camera_height=cfg.camera_height,
+        semantic_categories=frame.categories if privileged else {},
+    )
+
+
 def evaluate(
     split: str,
     kinds: tuple[str, ...],
@@ -162,15 +224,6 @@ def evaluate(
     progress: bool = True,
 ) -> dict:
     """Figures of each detector kind on the same frames of a split's houses."""
-    from tqdm import tqdm
-
-    from objnav_mj.perception.frames import render_pose, sample_poses
-    from objnav_mj.sim.config import SimConfig
-    from objnav_mj.sim.renderer import EgoRenderer
-    from objnav_mj.sim.world import World
-
-    cfg = SimConfig()
-    intr = CameraIntrinsics(cfg.width, cfg.height, cfg.hfov, cfg.min_depth, cfg.max_depth)
     det_cfg = DetectorConfig()
     detectors: dict[str, Detector] = {
         k: make_detector(
@@ -182,36 +235,14 @@ def evaluate(
     }
     tallies = {k: Tally() for k in kinds}
     files = split_scene_files(split)
-    renderer = EgoRenderer(cfg.width, cfg.height, cfg.min_depth, cfg.max_depth)
-    blank = np.full((cfg.height, cfg.width), -1, dtype=np.int32)
-    bar = tqdm(total=len(files) * frames_per_house, unit="frame", disable=not progress)
-    for xml in files:
-        world = World(xml, cfg)
-        renderer.set_scene(world.scene)
-        house = int(xml.stem.split("_")[-1])
-        rng = np.random.default_rng([seed, house])
-        cats = dict(world.scene.instance_category)
-        for pose in sample_poses(world, rng, frames_per_house, cfg):
-            rgb, depth, semantic = render_pose(world, renderer, pose)
-            for k, det in detectors.items():
-                privileged = k != "learned"
-                obs = Observation(
-                    rgb=rgb,
-                    depth=depth,
-                    semantic=semantic if privileged else blank,
-                    gps=np.zeros(2, np.float32),
-                    compass=0.0,
-                    objectgoal=TARGET_CATEGORIES[0],
-                    intrinsics=intr,
-                    camera_height=cfg.camera_height,
-                    semantic_categories=cats if privileged else {},
-                )
-                dets = det.detect(obs, np.random.default_rng([seed, house, bar.n]))
-                dets = [d for d in dets if d.confidence >= det_cfg.confidence_threshold]
-                tallies[k].add_frame(dets, semantic, depth, cats, det_cfg.min_pixel_area)
-            bar.update(1)
-    bar.close()
-    renderer.close()
+    for frame in eval_frames(files, frames_per_house, seed, progress):
+        for k, det in detectors.items():
+            obs = frame_observation(frame, privileged=k != "learned")
+            dets = det.detect(obs, np.random.default_rng([seed, frame.house, frame.index]))
+            dets = [d for d in dets if d.confidence >= det_cfg.confidence_threshold]
+            tallies[k].add_frame(
+                dets, frame.semantic, frame.depth, frame.categories, det_cfg.min_pixel_area
+            )
     return {
         "split": split,
         "houses": [int(p.stem.split("_")[-1]) for p in files],

@@ -134,3 +134,17 @@ def test_v2_sampler_takes_its_planned_strata(world):
         assert 3.0 <= e.info["geodesic_distance"] < hi
         exact += e.info["geodesic_distance"] >= lo
     assert exact >= 4
+
+
+@pytest.mark.slow
+def test_off_plan_fallback_prefers_a_single_instance_category(world):
+    """When no planned category is left for a slot, a category the house holds once comes
+    before a rarer one it holds twice (chair: two instances here), so the split keeps the
+    single-instance share its plan made."""
+    plan = ["sofa", "bathtub", "bed", "tv_monitor", "plant"]
+    rarest = ["chair", "toilet", "plant", "bed", "tv_monitor", "sofa"]
+    episodes = sample_scene_episodes_v2(
+        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan, rarest_first=rarest
+    )
+    got = Counter(e.object_category for e in episodes)
+    assert got["toilet"] == 1 and got["chair"] == 0
