@@ -75,7 +75,9 @@ def test_a_larger_minimum_region_never_finds_more(tmp_path):
 def test_tune_detector_writes_the_chosen_point_into_the_card(tmp_path):
     model = tmp_path / "detector.onnx"
     shutil.copy(packaged_model_path(), model)
-    shutil.copy(packaged_model_path().with_suffix(".json"), model.with_suffix(".json"))
+    card = json.loads(packaged_model_path().with_suffix(".json").read_text())
+    card["train_config"]["holdout_houses"] = 2  # its last two held-out train houses: fast
+    model.with_suffix(".json").write_text(json.dumps(card))
     res = CliRunner().invoke(
         main,
         [
