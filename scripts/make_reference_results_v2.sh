@@ -4,6 +4,11 @@
 # configuration (2-D GPS, gt_noisy detector unless the default changes).
 #
 #   scripts/make_reference_results_v2.sh [agent ...]     # default: oracle frontier full random
+#   scripts/make_reference_results_v2.sh full_learned frontier_learned random_learned
+#
+# An agent name ending in _learned runs that agent with the learned RGB-D detector
+# (agent.detector=learned); each is compared with its gt_noisy twin in
+# results/val/detectors/<agent>/ (paired differences on the same episodes).
 #
 # Runs go to runs/val-<agent>/ (resumable: rerun the script after a crash); each run's wall time
 # is printed; only config.yaml, episodes.jsonl and the report tables are copied into
@@ -16,8 +21,11 @@ agents=("$@")
 [ ${#agents[@]} -gt 0 ] || agents=(oracle frontier full random)
 for agent in "${agents[@]}"; do
   start=$(date +%s)
-  objnav-bench run --split val --agent "${agent}" --workers 2 --no-progress \
-    --out "runs/val-${agent}" > /dev/null
+  base="${agent%_learned}"
+  extra=()
+  [ "${base}" = "${agent}" ] || extra=(agent.detector=learned)
+  objnav-bench run --split val --agent "${base}" --workers 2 --no-progress \
+    --out "runs/val-${agent}" "${extra[@]}" > /dev/null
   echo "${agent}: $(( $(date +%s) - start )) s"
   mkdir -p "${dest}/${agent}"
   cp "runs/val-${agent}/config.yaml" "runs/val-${agent}/episodes.jsonl" "${dest}/${agent}/"
@@ -34,4 +42,10 @@ python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
   --out "${dest}/storeys.md" > /dev/null
 python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz --by d0 \
   --out "${dest}/d0.md" > /dev/null
+for agent in full frontier random; do  # each agent's gt_noisy run minus its learned twin
+  [ -d "${dest}/${agent}_learned" ] || continue
+  objnav-bench compare "${dest}/${agent}" "${dest}/${agent}_learned" \
+    --title "v2 val (300 episodes): ${agent}, gt_noisy vs learned detector" \
+    --out "${dest}/detectors/${agent}" > /dev/null
+done
 echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"
