@@ -80,6 +80,10 @@ class SamplingConfigV2(BaseModel):
     """Episodes of one house whose category it holds several times (planned splits)."""
     max_tries: int = Field(60, gt=0)
     check_plan: bool = True
+    plan_heuristic_weight: float = Field(1.5, ge=1.0)
+    """Weighted A* for the start's reachability check (it needs a path, not the shortest): 5-8x
+    fewer expansions in two-storey houses. The frozen val and mini episodes come out byte for
+    byte as with the exact search (1.0) that froze them."""
 
     @model_validator(mode="after")
     def _weights_match_strata(self) -> SamplingConfigV2:
@@ -96,11 +100,6 @@ class SamplingConfigV2(BaseModel):
         w = np.ones(len(self.strata)) if self.strata_weights is None else self.strata_weights
         w = np.asarray(w, dtype=np.float64)
         return w / w.sum()
-
-    plan_heuristic_weight: float = Field(1.5, ge=1.0)
-    """Weighted A* for the start's reachability check (it needs a path, not the shortest): 5-8x
-    fewer expansions in two-storey houses. The frozen val and mini episodes come out byte for
-    byte as with the exact search (1.0) that froze them."""
 
 
 def strata_quotas(
