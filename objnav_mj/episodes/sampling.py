@@ -233,7 +233,7 @@ def _with_category_plan(
     strata: list[list[int] | None] = [None] * len(jobs)  # equal shares: each house cycles
     if v2.strata_weights is not None:
         strata_rng = np.random.default_rng([seed, stable_hash("strata_plan", byteorder="little")])
-        strata = list(strata_quotas(v2, len(jobs), per_scene, strata_rng))
+        strata = strata_quotas(v2, len(jobs), per_scene, strata_rng)
     return [
         (*job[:-1], (plan, rarest_first, house_strata))
         for job, plan, house_strata in zip(jobs, plans, strata, strict=True)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -196,21 +197,30 @@ def eval_frames(
         renderer.close()
 
 
-def frame_observation(frame: EvalFrame, privileged: bool) -> Observation:
-    """The frame as an agent observation; without privilege `semantic` is all -1."""
+@cache
+def _camera() -> tuple[CameraIntrinsics, float, np.ndarray]:
+    """(intrinsics, camera height, all -1 semantic image) of the default sensor, made once."""
     from objnav_mj.sim.config import SimConfig
 
     cfg = SimConfig()
     intr = CameraIntrinsics(cfg.width, cfg.height, cfg.hfov, cfg.min_depth, cfg.max_depth)
+    blank = np.full((cfg.height, cfg.width), -1, dtype=np.int32)
+    blank.flags.writeable = False
+    return intr, cfg.camera_height, blank
+
+
+def frame_observation(frame: EvalFrame, privileged: bool) -> Observation:
+    """The frame as an agent observation; without privilege `semantic` is all -1."""
+    intr, camera_height, blank = _camera()
     return Observation(
         rgb=frame.rgb,
         depth=frame.depth,
-        semantic=frame.semantic if privileged else np.full(frame.depth.shape, -1, np.int32),
+        semantic=frame.semantic if privileged else blank,
         gps=np.zeros(2, np.float32),
         compass=0.0,
         objectgoal=TARGET_CATEGORIES[0],
         intrinsics=intr,
-        camera_height=cfg.camera_height,
+        camera_height=camera_height,
         semantic_categories=frame.categories if privileged else {},
     )
 
