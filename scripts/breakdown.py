@@ -47,7 +47,7 @@ def breakdown(
         groups, column = list(GROUPS), "goal"
         group_of = {k: _group(e.info, storeys[e.scene_id]) for k, e in episodes.items()}
     elif by == "d0":
-        groups, column = d0_stratum_labels(), "d0 (m)"
+        groups, column = list(d0_stratum_labels()), "d0 (m)"
         group_of = {
             k: d0_stratum_label(float(e.info["geodesic_distance"])) for k, e in episodes.items()
         }

@@ -11,9 +11,9 @@ Per episode, in this order:
   fewer, ties broken by the scene's random generator.
   Given the plan, each house is sampled on its own, so houses can run in parallel;
 - d0 stratum: cycled over a shuffled list of `strata` (geodesic metres to the nearest goal view
-  point; every bin is >= `min_geodesic` = 3 m; six bins, one sixth of the episodes under 6 m,
-  where a random walk with the detector succeeds most: about half of them on train and val
-  houses; `strata_weights` changes the shares);
+  point; every bin is >= `min_geodesic` = 3 m; six bins with `strata_weights` shares: since
+  2.2.0 none planned under 6 m, where a random walk with the detector solved about half of its
+  episodes on train and val houses, and equal shares of the five others);
 - in a house with two storeys, `cross_storey_share` of its episodes start on a storey where no
   goal instance is (every goal on the other storey); the others start on a storey with one;
 - a start cell on a storey's floor (not on stairs) in the stratum, collision-free under MuJoCo,
@@ -48,34 +48,36 @@ from objnav_mj.types import TARGET_CATEGORIES
 log = logging.getLogger(__name__)
 
 
+DEFAULT_STRATA = ((3.0, 6.0), (6.0, 9.0), (9.0, 12.0), (12.0, 15.0), (15.0, 20.0), (20.0, 40.0))
+"""d0 strata, metres of geodesic to the nearest goal view point."""
+DEFAULT_STRATA_WEIGHTS = (0.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+"""The default strata's shares."""
+
+
 class SamplingConfigV2(BaseModel):
     """The v2 rules (defaults are the issue's targets)."""
 
     model_config = ConfigDict(extra="forbid")
 
     min_geodesic: float = Field(3.0, gt=0.0)
-    strata: list[tuple[float, float]] = Field(
-        default_factory=lambda: [
-            (3.0, 6.0),
-            (6.0, 9.0),
-            (9.0, 12.0),
-            (12.0, 15.0),
-            (15.0, 20.0),
-            (20.0, 40.0),
-        ]
-    )
-    strata_weights: list[float] | None = None
-    """Relative share of each stratum. None (the 2.1 splits): equal shares, each house cycling
-    over the strata in a shuffled order. Given: a planned split deals exact split-wide quotas
-    to its houses, and a house sampled on its own draws its strata with these probabilities."""
+    strata: list[tuple[float, float]] = Field(default_factory=lambda: list(DEFAULT_STRATA))
+    strata_weights: list[float] | None = Field(default_factory=lambda: list(DEFAULT_STRATA_WEIGHTS))
+    """Relative share of each stratum. The default (2.2.0) plans no episode under 6 m, where a
+    random walk with the detector solved half of its episodes on train and val houses; 3-6 m
+    stays a relaxation for houses without a longer start. None (the 2.1 splits): equal shares,
+    each house cycling over the strata in a shuffled order. Given: a planned split deals exact
+    split-wide quotas to its houses, and a house sampled on its own draws its strata with these
+    probabilities. Custom `strata` without weights get equal shares."""
     min_ratio: float = Field(1.2, ge=1.0)
     ratio_share: float = Field(0.6, ge=0.0, le=1.0)
     cross_storey_share: float = Field(0.4, ge=0.0, le=1.0)
     categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
     share_bounds: tuple[float, float] = (0.12, 0.22)
     """Each category's share of a planned split's episodes (uniform would be 1/6)."""
-    max_single_per_house: int = Field(3, ge=1)
-    """Episodes of one house whose category it holds once (planned splits)."""
+    max_single_per_house: int = Field(4, ge=1)
+    """Episodes of one house whose category it holds once (planned splits). 4 since 2.2.0 (3
+    before): with 3 and the category shares, the plan's best on the 220 test houses was 39.8%
+    single-instance episodes."""
     max_multi_per_house: int = Field(2, ge=1)
     """Episodes of one house whose category it holds several times (planned splits)."""
     max_tries: int = Field(60, gt=0)
@@ -87,6 +89,8 @@ class SamplingConfigV2(BaseModel):
 
     @model_validator(mode="after")
     def _weights_match_strata(self) -> SamplingConfigV2:
+        if "strata_weights" not in self.model_fields_set and self.strata != list(DEFAULT_STRATA):
+            self.strata_weights = None
         w = self.strata_weights
         if w is not None and (len(w) != len(self.strata) or min(w) < 0 or sum(w) <= 0):
             raise ValueError(

@@ -11,6 +11,7 @@ in two-storey houses, and the category counts.
 from __future__ import annotations
 
 from collections import Counter
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -111,6 +112,7 @@ def split_statistics(
     }
 
 
+@cache
 def d0_strata_edges() -> tuple[float, ...]:
     """Edges of the d0 bins that split-stats counts: the v2 sampler's minimum and the lower
     edges of its default strata (so relaxed starts below the first stratum show up)."""
@@ -118,12 +120,13 @@ def d0_strata_edges() -> tuple[float, ...]:
     return tuple(sorted({cfg.min_geodesic, *(lo for lo, _ in cfg.strata)}))
 
 
-def d0_stratum_labels() -> list[str]:
+@cache
+def d0_stratum_labels() -> tuple[str, ...]:
     """Names of the d0 bins (d0_strata_edges), with one bin below and one above them."""
     edges = d0_strata_edges()
     labels = [f"<{edges[0]:g}"]
     labels += [f"{a:g}-{b:g}" for a, b in zip(edges, edges[1:], strict=False)]
-    return labels + [f">={edges[-1]:g}"]
+    return (*labels, f">={edges[-1]:g}")
 
 
 def d0_stratum_label(d0: float) -> str:

@@ -1,6 +1,6 @@
 """Versions of the episode generator: bumped whenever the episode bytes for a spec change."""
 
-EPISODE_GENERATOR_VERSIONS: dict[int, str] = {1: "1.0.0", 2: "2.1.0"}
+EPISODE_GENERATOR_VERSIONS: dict[int, str] = {1: "1.0.0", 2: "2.2.0"}
 """Sampler number (splits.yaml `episode_sampler`) -> version recorded in files and manifests."""
 
 EPISODE_GENERATOR_VERSION = EPISODE_GENERATOR_VERSIONS[1]

@@ -108,6 +108,21 @@ def test_strata_quotas_give_the_split_its_d0_histogram_exactly():
     assert set(Counter(i for h in default for i in h).values()) == {50}
 
 
+def test_default_strata_plan_nothing_under_six_metres():
+    """Sampler 2.2.0: the 3-6 m stratum, where a random walk solves about half its episodes, gets
+    no planned episode (only relaxed starts land there); the five others share equally. Custom
+    strata without weights get equal shares, not the default's."""
+    from objnav_mj.episodes.sampling_v2 import strata_quotas
+
+    counts = Counter(
+        i for h in strata_quotas(SamplingConfigV2(), 60, 5, np.random.default_rng(2)) for i in h
+    )
+    assert counts[0] == 0 and [counts[i] for i in range(1, 6)] == [60] * 5
+    custom = SamplingConfigV2(strata=[(3.0, 5.0), (5.0, 7.0)])
+    assert custom.strata_weights is None
+    assert custom.stratum_shares().tolist() == [0.5, 0.5]
+
+
 def test_strata_weights_must_match_the_strata():
     with pytest.raises(ValueError, match="one weight >= 0 per stratum"):
         SamplingConfigV2(strata_weights=[1.0, 2.0])

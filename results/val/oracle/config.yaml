@@ -130,6 +130,17 @@ config:
     stair_min_run_m: 0.2
     stair_close_m: 0.15
     stair_max_height_m: 1.5
+    drop_floor_tol_m: 0.05
+    drop_max_m: 4.0
+    drop_min_columns: 3
+    drop_mark_m: 0.6
+    stair_commit: true
+    stair_commit_m: 0.1
+    stair_commit_lookahead_m: 0.6
+    stair_axis_snap_deg: 30.0
+    stair_walls_radius_m: 5.0
+    stair_line_shift_m: 0.1
+    stair_commit_max_steps: 80
     random_turn_prob: 0.1
     random_turn_steps: 5
     random_free_ahead_steps: 2
@@ -223,7 +234,7 @@ sensors:
   - 1
 data:
   episodes_file: episodes/val.json.gz
-  episodes_sha256: f2ce1824482a158c92612f7cf2927e5d8015f9a284ec0ed864bbe9ab90451f08
+  episodes_sha256: 9f78f6a3af47dfeedf458e316df8eac5c3b046a7e899cda393c957c61b0ed413
   scenes_sha256: fd2b187381a9d05e3baa5022e7433d682fe323f495d331cdc9609884c5f33287
 software:
   python: 3.11.7
@@ -233,6 +244,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 0b49399cc708d2949b17143a1d5bd7899f514c92+dirty
+  git_commit: e248d5df6cef9eb15c1c053f4a5bd94c1265346d+dirty
   scene_generator: 1.1.0
-created_utc: '2026-12-15T22:22:32Z'
+created_utc: '2026-12-21T14:17:12Z'
