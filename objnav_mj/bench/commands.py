@@ -288,6 +288,9 @@ def compare(
         click.echo("note: the runs cover different episodes; N differs or sets differ", err=True)
     if out is not None:
         write_tables(tables, out, title, bold=True)
+        if "paired" not in tables:  # one run: an earlier comparison's pairs no longer hold
+            for stale in ("paired.csv", "paired.tex"):
+                (Path(out) / stale).unlink(missing_ok=True)
         click.echo(f"tables written to {out}/", err=True)
     if html:
         from objnav_mj.bench.viz.html import compare_html

@@ -68,3 +68,17 @@ def test_compare_command_prints_and_writes_the_paired_table(tmp_path):
     back = pd.read_csv(tmp_path / "paired.csv")
     assert list(back["vs"]) == ["frontier"] and int(back["N"].iloc[0]) == 10
     assert back["SPL_diff_lo"].iloc[0] <= back["SPL_diff"].iloc[0] <= back["SPL_diff_hi"].iloc[0]
+
+
+def test_compare_of_one_run_removes_an_earlier_paired_table(tmp_path):
+    """summary.md is rewritten for one run; paired.* left from a comparison of two would
+    describe runs that are no longer compared."""
+    runner = CliRunner()
+    pair = [str(RESULTS / "full"), str(RESULTS / "frontier"), "--out", str(tmp_path)]
+    assert runner.invoke(compare, pair).exit_code == 0
+    assert (tmp_path / "paired.csv").is_file() and (tmp_path / "paired.tex").is_file()
+    result = runner.invoke(compare, [str(RESULTS / "full"), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert not (tmp_path / "paired.csv").exists() and not (tmp_path / "paired.tex").exists()
+    assert (tmp_path / "compare.csv").is_file()
+    assert "paired" not in (tmp_path / "summary.md").read_text()
