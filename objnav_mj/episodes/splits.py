@@ -318,6 +318,28 @@ def verify_split_files(name: str, root: Path, materialise: bool = True) -> list[
     return _compare_with_manifest(name, root)
 
 
+def stale_generators(name: str, manifest: dict[str, Any]) -> list[str]:
+    """The generator versions a packaged split's manifest records that this code no longer
+    makes: its files still match the manifest, but a freeze today would give other bytes (an
+    on-demand `train` frozen before an upgrade, say). Empty for splits without a packaged
+    spec."""
+    from objnav_mj.scenes.version import GENERATOR_VERSIONS
+
+    spec = _packaged_specs().get(name)
+    if spec is None:
+        return []
+    current = {
+        "scene_generator_version": GENERATOR_VERSIONS[spec.scene_generator],
+        "episode_generator_version": EPISODE_GENERATOR_VERSIONS[spec.episode_sampler],
+    }
+    return [
+        f"{key}: frozen with {manifest.get(key)!r}, this code makes {version!r} "
+        f"(objnav-bench freeze-split {name} regenerates it)"
+        for key, version in current.items()
+        if manifest.get(key) != version
+    ]
+
+
 def _compare_with_manifest(name: str, root: Path) -> list[str]:
     mpath = manifest_path(root, name)
     try:
@@ -325,7 +347,7 @@ def _compare_with_manifest(name: str, root: Path) -> list[str]:
     except (OSError, json.JSONDecodeError) as exc:
         return [f"{mpath}: cannot read manifest: {exc}"]
     listed: dict[str, str] = manifest.get("files", {})
-    problems = []
+    problems = [f"{mpath.name}: {p}" for p in stale_generators(name, manifest)]
     for rel, digest in sorted(listed.items()):
         p = root / rel
         if not p.is_file():

@@ -66,6 +66,23 @@ def test_committed_splits_match_their_manifests(split):
     assert verify_split_files(split, data_root()) == []
 
 
+def test_verify_split_reports_a_split_frozen_by_an_older_generator(tmp_path):
+    """Files that match their manifest still fail verification when the manifest names an
+    episode generator this code no longer runs: a freeze today would give other episodes."""
+    root = data_root()
+    shutil.copytree(root / "scenes" / "mini", tmp_path / "scenes" / "mini")
+    (tmp_path / "episodes").mkdir()
+    shutil.copy(root / "episodes" / "mini.json.gz", tmp_path / "episodes")
+    manifest = json.loads((root / "episodes" / "mini.manifest.json").read_text())
+    assert verify_split_files("mini", root) == []
+    manifest["episode_generator_version"] = "2.0.0"
+    (tmp_path / "episodes" / "mini.manifest.json").write_text(json.dumps(manifest))
+    problems = verify_split_files("mini", tmp_path)
+    assert len(problems) == 1
+    assert "episode_generator_version: frozen with '2.0.0'" in problems[0]
+    assert "freeze-split mini" in problems[0]
+
+
 def test_v1_scene_ids_resolve_to_the_renamed_directories():
     root = data_root() / "scenes"
     assert resolve_scene_path(root, "val/house_1003.xml") == root / "val_v1" / "house_1003.xml"
