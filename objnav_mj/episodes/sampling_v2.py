@@ -10,10 +10,11 @@ Per episode, in this order:
   plan, the categories used least so far in this house, a single-instance one counting one use
   fewer, ties broken by the scene's random generator.
   Given the plan, each house is sampled on its own, so houses can run in parallel;
-- d0 stratum: cycled over a shuffled list of `strata` (geodesic metres to the nearest goal view
-  point; every bin is >= `min_geodesic` = 3 m; six bins with `strata_weights` shares: since
-  2.2.0 none planned under 6 m, where a random walk with the detector solved about half of its
-  episodes on train and val houses, and equal shares of the five others);
+- d0 stratum: one of `strata` (geodesic metres to the nearest goal view point; every bin is
+  >= `min_geodesic` = 3 m), dealt from split-wide quotas in `strata_weights` shares (without
+  weights, each house cycles over a shuffled list of them); since 2.2.0 none planned under
+  6 m, where a random walk with the detector solved about half of its episodes on train and
+  val houses, and equal shares of the five others;
 - in a house with two storeys, `cross_storey_share` of its episodes start on a storey where no
   goal instance is (every goal on the other storey); the others start on a storey with one;
 - a start cell on a storey's floor (not on stairs) in the stratum, collision-free under MuJoCo,

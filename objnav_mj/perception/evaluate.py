@@ -203,10 +203,9 @@ def _camera() -> tuple[CameraIntrinsics, float, np.ndarray]:
     from objnav_mj.sim.config import SimConfig
 
     cfg = SimConfig()
-    intr = CameraIntrinsics(cfg.width, cfg.height, cfg.hfov, cfg.min_depth, cfg.max_depth)
     blank = np.full((cfg.height, cfg.width), -1, dtype=np.int32)
     blank.flags.writeable = False
-    return intr, cfg.camera_height, blank
+    return cfg.intrinsics, cfg.camera_height, blank
 
 
 def frame_observation(frame: EvalFrame, privileged: bool) -> Observation:

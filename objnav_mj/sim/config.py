@@ -19,6 +19,7 @@ from objnav_mj.constants import (
 )
 from objnav_mj.errors import ObjnavError
 from objnav_mj.sim.reward import RewardConfig
+from objnav_mj.types import CameraIntrinsics
 
 
 class SimConfigError(ObjnavError, ValueError):
@@ -106,6 +107,11 @@ class SimConfig(BaseModel):
     def vfov(self) -> float:
         """Vertical field of view (MuJoCo's fovy) implied by hfov and the aspect ratio."""
         return vertical_fov(self.hfov, self.width, self.height)
+
+    @property
+    def intrinsics(self) -> CameraIntrinsics:
+        """The agent camera's pinhole model (what `Observation.intrinsics` carries)."""
+        return CameraIntrinsics(self.width, self.height, self.hfov, self.min_depth, self.max_depth)
 
     @property
     def turn_angle(self) -> float:

@@ -46,7 +46,7 @@ from objnav_mj.sim.grid import NavigableGrid
 from objnav_mj.sim.renderer import EgoRenderer
 from objnav_mj.sim.reward import objectnav_reward
 from objnav_mj.sim.world import World
-from objnav_mj.types import Action, CameraIntrinsics, Observation
+from objnav_mj.types import Action, Observation
 
 log = logging.getLogger(__name__)
 
@@ -117,7 +117,7 @@ class ObjectNavEnv(gym.Env):
         self._np_random, self._np_random_seed = gym.utils.seeding.np_random(0)
         self._episode_order: list[int] = []
         self._no_semantic: np.ndarray | None = None
-        self.intrinsics = CameraIntrinsics(c.width, c.height, c.hfov, c.min_depth, c.max_depth)
+        self.intrinsics = c.intrinsics
         self._renderer: EgoRenderer | None = None
         self._world: World | None = None
         self._scene_path: Path | None = None

@@ -65,7 +65,6 @@ class EpisodeReplay:
         select_gl_backend()
         from objnav_mj.sim.renderer import EgoRenderer
         from objnav_mj.sim.scene import load_scene
-        from objnav_mj.types import CameraIntrinsics
 
         self.view = view
         self.map_size = map_size
@@ -73,7 +72,7 @@ class EpisodeReplay:
         self.scene = load_scene(view.scene_xml, c)
         self.renderer = EgoRenderer(c.width, c.height, c.min_depth, c.max_depth)
         self.renderer.set_scene(self.scene)
-        self.intrinsics = CameraIntrinsics(c.width, c.height, c.hfov, c.min_depth, c.max_depth)
+        self.intrinsics = c.intrinsics
         self.camera_height = float(c.camera_height)
         self.agent_config = view.config.agent
         self.maps: dict[int, Any] = {}  # per storey, as the agent keeps them
