@@ -107,8 +107,10 @@ def ground_truth(
     ]
     objects = meta.object_by_id()
     storeys = [getattr(objects.get(g.instance_id), "storey", None) for g in episode.goals]
+    world = env.world
     return GroundTruth(
         goal_storeys=[int(k) for k in storeys if k is not None],
+        storey_floor_z={k: world.storey_z(k) for k in range(world.num_storeys)},
         goal_category=episode.object_category,
         start_z=float(episode.start_position[2]),
         goal_floor_zs=goal_zs,

@@ -10,27 +10,33 @@ Decision list for an episode with success = False:
 
 0. cross_level: the agent never stood on a storey that holds a goal. With storeys known (v2:
    the simulator's per-step `info["storey"]` and each goal object's `storey` in the scene
-   metadata) that is the rule itself; without them (v1 trajectories) every goal's view points
-   lie `level_height_m` or more above or below every position the agent reached.
+   metadata) that is the rule itself; standing counts only within `on_floor_m` of the storey's
+   floor when the floor heights are known (on a flight of stairs the simulator reports the
+   nearer end, and a few treads down is not the floor below). Without storeys (v1
+   trajectories) every goal's view points lie `level_height_m` or more above or below every
+   position the agent reached.
 With STOP called:
 1. annotation_incompleteness: stopped within `near_object_m` of a goal-category instance that is
    not among the episode's goals (an unannotated instance).
 2. stopped_too_far: the target was seen and the agent stopped within `too_far_m` (geodesic) of a
    goal view point, or next to a goal-category object, but outside the success radius.
 3. semantic_misclassification: stopped within `near_object_m` of an object of another category.
-4. false_positive_stop: any other STOP (nothing relevant nearby).
+4. exploration_exhausted: any other STOP that the agent made with no frontier left (it
+   reported frontiers earlier and none on its last step): it gave up, it did not believe it saw
+   the target.
+5. false_positive_stop: any other STOP (nothing relevant nearby).
 Without STOP (step limit reached):
-5. stuck_collisions: at least `stuck_fraction` of the last `window` steps were blocked.
-6. approached_no_stop: the agent came within `approach_m` of a goal view point but never
+6. stuck_collisions: at least `stuck_fraction` of the last `window` steps were blocked.
+7. approached_no_stop: the agent came within `approach_m` of a goal view point but never
    stopped.
-7. in_view_target_oversight: the target filled at least `seen_fraction` of a frame but the agent
+8. in_view_target_oversight: the target filled at least `seen_fraction` of a frame but the agent
    never came within `approach_m` of it.
-8. exploration_exhausted: the agent reported frontiers earlier but none over its last
+9. exploration_exhausted: the agent reported frontiers earlier but none over its last
    `exhausted_steps` steps (agents that never report any, like the random walk, are skipped).
-9. premature_termination_loop: in the last `window` steps the agent entered at most
+10. premature_termination_loop: in the last `window` steps the agent entered at most
    `loop_max_new_cells` grid cells (`loop_cell_m`) it had not visited before, although frontiers
    remained: it oscillated or turned in place until time ran out.
-10. timeout_exploring: it kept exploring new ground, never saw the target, time ran out.
+11. timeout_exploring: it kept exploring new ground, never saw the target, time ran out.
 """
 
 from __future__ import annotations
@@ -87,6 +93,11 @@ class FailureConfig(BaseModel):
     loop_max_new_cells: int = Field(2, ge=0)
     exhausted_steps: int = Field(20, ge=1)
     level_height_m: float = Field(1.5, gt=0, description="vertical gap that separates floors")
+    on_floor_m: float = Field(
+        0.25,
+        gt=0,
+        description="feet within this height of a storey's floor: standing on it (not on stairs)",
+    )
 
 
 @dataclass
@@ -99,6 +110,7 @@ class GroundTruth:
     stop_nearest_object: tuple[str, float] | None = None  # (category, footprint distance m)
     unannotated_goal_distance: float | None = None  # to the nearest unlisted goal-category object
     goal_storeys: list[int] = field(default_factory=list)  # storey of each goal object (v2)
+    storey_floor_z: dict[int, float] = field(default_factory=dict)  # floor height per storey
 
 
 @dataclass
@@ -173,19 +185,51 @@ def _frontiers_exhausted(traj: Trajectory, cfg: FailureConfig) -> bool:
     return had_frontiers and all(c is not None and int(c) == 0 for c in counts)
 
 
+def _stopped_without_frontiers(traj: Trajectory) -> bool:
+    """The agent's STOP step reports no frontier after earlier steps reported some."""
+    if not traj.agent_steps:
+        return False
+    last = traj.agent_steps[-1].get("num_frontiers")
+    had = any(int(s.get("num_frontiers") or 0) > 0 for s in traj.agent_steps[:-1])
+    return had and last is not None and int(last) == 0
+
+
+def _nearest_approach(traj: Trajectory, truth: GroundTruth) -> str:
+    """', it came within H m of their floor' for the closest height the agent reached."""
+    zs = [truth.storey_floor_z[k] for k in set(truth.goal_storeys) if k in truth.storey_floor_z]
+    feet = [float(i["position"][2]) for i in traj.infos if len(i.get("position") or ()) >= 3]
+    if not zs or not feet:
+        return ""
+    gap = min(abs(z - g) for z in feet for g in zs)
+    return f"; it came within {gap:.2f} m of their floor (on the stairs)" if gap < 2.0 else ""
+
+
 def _on_goal_level(z: float, traj: Trajectory, cfg: FailureConfig) -> bool:
     return any(abs(z - gz) < cfg.level_height_m for gz in traj.truth.goal_floor_zs)
 
 
-def _storeys_reached(traj: Trajectory) -> set[int] | None:
-    """Storeys the agent stood on (the simulator's info["storey"]), None when not reported."""
-    storeys = {int(i["storey"]) for i in traj.infos if i.get("storey") is not None}
-    return storeys or None
+def _stood_on(info: dict[str, Any], floors: dict[int, float], cfg: FailureConfig) -> bool:
+    """Whether a step's feet were on its storey's floor (unknown floor heights: trusted)."""
+    floor = floors.get(int(info["storey"]))
+    pos = info.get("position")
+    if floor is None or pos is None or len(pos) < 3:
+        return True
+    return abs(float(pos[2]) - floor) <= cfg.on_floor_m
+
+
+def _storeys_reached(traj: Trajectory, cfg: FailureConfig) -> set[int] | None:
+    """Storeys the agent stood on the floor of (the simulator's info["storey"], not counting
+    steps on a flight), None when no storey is reported."""
+    reported = [i for i in traj.infos if i.get("storey") is not None]
+    if not reported:
+        return None
+    floors = traj.truth.storey_floor_z
+    return {int(i["storey"]) for i in reported if _stood_on(i, floors, cfg)}
 
 
 def _cross_level(traj: Trajectory, cfg: FailureConfig) -> bool:
     truth = traj.truth
-    reached = _storeys_reached(traj)
+    reached = _storeys_reached(traj, cfg)
     if truth.goal_storeys and reached is not None:
         return not reached & set(truth.goal_storeys)
     if not truth.goal_floor_zs or _on_goal_level(truth.start_z, traj, cfg):
@@ -210,12 +254,12 @@ def classify_failure(traj: Trajectory, cfg: FailureConfig | None = None) -> Fail
     truth = traj.truth
 
     if _cross_level(traj, cfg):
-        reached = _storeys_reached(traj)
+        reached = _storeys_reached(traj, cfg)
         if truth.goal_storeys and reached is not None:
             return FailureTag(
                 FailureMode.CROSS_LEVEL,
                 f"goals on storey {sorted(set(truth.goal_storeys))}, the agent only stood on "
-                f"storey {sorted(reached)}",
+                f"storey {sorted(reached)}{_nearest_approach(traj, truth)}",
             )
         return FailureTag(
             FailureMode.CROSS_LEVEL,
@@ -244,6 +288,11 @@ def classify_failure(traj: Trajectory, cfg: FailureConfig | None = None) -> Fail
                 FailureMode.SEMANTIC_MISCLASSIFICATION,
                 f"STOP {near[1]:.2f} m from a {near[0]} (goal {truth.goal_category}), "
                 f"{dtg:.2f} m from the goal",
+            )
+        if _stopped_without_frontiers(traj):
+            return FailureTag(
+                FailureMode.EXPLORATION_EXHAUSTED,
+                f"STOP with no frontier left, {dtg:.2f} m from the goal (nothing relevant nearby)",
             )
         return FailureTag(
             FailureMode.FALSE_POSITIVE_STOP,

@@ -113,6 +113,20 @@ def test_stop_in_empty_space_is_false_positive():
     assert mode(t) == FailureMode.FALSE_POSITIVE_STOP
 
 
+def test_stop_with_no_frontier_left_is_exploration_exhausted():
+    # the agent gave up (nothing left to explore), it did not stop on a detection
+    agent = steps(150, frontiers=4) + steps(1, frontiers=0)
+    t = traj(straight_walk(151), stop=True, dtg=9.0, agent_steps=agent)
+    tag = classify_failure(t)
+    assert tag.mode == FailureMode.EXPLORATION_EXHAUSTED and "STOP with no frontier" in tag.reason
+
+
+def test_stop_with_frontiers_left_stays_false_positive():
+    agent = steps(150, frontiers=0) + steps(1, frontiers=3)
+    t = traj(straight_walk(151), stop=True, dtg=9.0, agent_steps=agent)
+    assert mode(t) == FailureMode.FALSE_POSITIVE_STOP
+
+
 def test_blocked_steps_are_stuck_collisions():
     infos = [info(1.0, 1.0, 6.0, collided=True) for _ in range(150)]
     t = traj(infos, stop=False, dtg=6.0)
