@@ -8,7 +8,9 @@
 #
 # An agent name ending in _learned runs that agent with the learned RGB-D detector
 # (agent.detector=learned); each is compared with its gt_noisy twin in
-# results/val/detectors/<agent>/ (paired differences on the same episodes).
+# results/val/detectors/<agent>/ (paired differences on the same episodes). full_storeys and
+# frontier_storeys run the storey-aware presets (configs/<name>.yaml: 3-D GPS, one map per
+# storey); they are compared with each other in results/val/storey_presets/.
 #
 # Runs go to runs/val-<agent>/ (resumable: rerun the script after a crash); each run's wall time
 # is printed; only config.yaml, episodes.jsonl and the report tables are copied into
@@ -24,6 +26,10 @@ for agent in "${agents[@]}"; do
   base="${agent%_learned}"
   extra=()
   [ "${base}" = "${agent}" ] || extra=(agent.detector=learned)
+  if [ "${agent%_storeys}" != "${agent}" ]; then
+    base="${agent%_storeys}"
+    extra=(--config "configs/${agent}.yaml")
+  fi
   objnav-bench run --split val --agent "${base}" --workers 2 --no-progress \
     --out "runs/val-${agent}" "${extra[@]}" > /dev/null
   echo "${agent}: $(( $(date +%s) - start )) s"
@@ -48,4 +54,11 @@ for agent in full frontier random; do  # each agent's gt_noisy run minus its lea
     --title "v2 val (300 episodes): ${agent}, gt_noisy vs learned detector" \
     --out "${dest}/detectors/${agent}" > /dev/null
 done
+if [ -d "${dest}/full_storeys" ] && [ -d "${dest}/frontier_storeys" ]; then
+  objnav-bench compare "${dest}/full_storeys" "${dest}/frontier_storeys" \
+    --title "v2 val (300 episodes): storey-aware presets (3-D GPS), full vs frontier" \
+    --out "${dest}/storey_presets" > /dev/null
+  python scripts/breakdown.py "${dest}/full_storeys" "${dest}/frontier_storeys" \
+    --episodes episodes/val.json.gz --out "${dest}/storey_presets/storeys.md" > /dev/null
+fi
 echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"

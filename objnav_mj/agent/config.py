@@ -251,6 +251,69 @@ class AgentConfig(BaseModel):
     drop_mark_m: float = Field(
         0.6, gt=0, description="depth of the strip past a drop edge marked as stairs down"
     )
+    side_flights: bool = Field(
+        True,
+        description="find flights seen from the side by their balustrade's climbing top edge "
+        "(objnav_mj/agent/side_flights.py; with storeys known: a 3-D GPS)",
+    )
+    side_flight_edge_gap_m: float = Field(
+        0.3, gt=0, description="a point with something this much farther above it is a top edge"
+    )
+    side_flight_min_height_m: float = Field(
+        0.12, description="top edges lower than this above the floor are ignored"
+    )
+    side_flight_max_height_m: float = Field(
+        3.5, description="top edges higher than this above the floor are ignored"
+    )
+    side_flight_slope: tuple[float, float] = Field(
+        (0.45, 0.8),
+        description="rise per metre of a balustrade's top (stairs: <= 0.18 m per >= 0.28 m)",
+    )
+    side_flight_max_residual_m: float = Field(
+        0.07, gt=0, description="RMS height error of the climbing line (a sawtooth: ~0.05)"
+    )
+    side_flight_bin_m: float = Field(
+        0.1, gt=0, description="bins along the line whose lowest top edge traces the treads"
+    )
+    side_flight_outlier_m: float = Field(
+        0.15, gt=0, description="bins this far off the line are left out of the refit"
+    )
+    side_flight_min_inliers: float = Field(
+        0.6, gt=0, le=1, description="share of the bins the line must pass through"
+    )
+    side_flight_min_length_m: float = Field(
+        0.8, gt=0, description="shortest stretch of climbing top edge that makes a flight"
+    )
+    side_flight_max_width_m: float = Field(
+        0.4,
+        gt=0,
+        description="spread across the line (std): a flight's side, or its treads seen from "
+        "the side (a 1 m wide flight: 0.29)",
+    )
+    side_flight_min_cells: int = Field(
+        12, ge=3, description="top-edge cells a group needs before a line is fitted"
+    )
+    side_flight_rail_height_m: float = Field(
+        0.95, gt=0, description="handrail height above the nosings: the line's height at the foot"
+    )
+    side_flight_max_extrapolation_m: float = Field(
+        3.0, gt=0, description="the foot may lie at most this far below the seen part"
+    )
+    side_flight_floor_check_m: float = Field(
+        0.5,
+        gt=0,
+        description="this far in front of the foot the agent must have seen free floor (a "
+        "balustrade seen going down through a stairwell has the hole there)",
+    )
+    side_flight_mark_from_m: float = Field(
+        0.15, ge=0, description="the stairs strip starts this far behind the seen side"
+    )
+    side_flight_mark_width_m: float = Field(
+        0.6, gt=0, description="width of the stairs strip (flights are >= 0.9 m wide)"
+    )
+    side_flight_mark_max_m: float = Field(
+        2.5, gt=0, description="the strip runs at most this far up from the foot"
+    )
     stair_commit: bool = Field(
         True,
         description="once on a flight towards a storey not visited yet, walk it to its end "

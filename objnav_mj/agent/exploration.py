@@ -34,6 +34,7 @@ from objnav_mj.agent.planner import (
     turn_towards,
 )
 from objnav_mj.agent.selection import is_blacklisted, query_value_map, select_waypoint
+from objnav_mj.agent.side_flights import find_side_flights
 from objnav_mj.agent.state import EpisodeState
 from objnav_mj.constants import wrap_angle
 from objnav_mj.types import Action
@@ -100,6 +101,8 @@ class FrontierExploration(ExplorationStrategy):
         st = self.state
         cfg, nav = st.config, st.navigator
         grid = nav.plan(st.map, gps)
+        if self._mark_side_flights(gps):
+            grid = nav.plan(st.map, gps)
         frontiers = [
             f
             for f in find_frontiers(grid, cfg.min_frontier_cells, self._open_stairs(grid))
@@ -136,6 +139,28 @@ class FrontierExploration(ExplorationStrategy):
         if not window.any():
             return None
         return pooled_any(np.isin(window, kinds), f)
+
+    def _mark_side_flights(self, gps: np.ndarray) -> bool:
+        """Mark the flights seen only from their side (side_flights.py) as stairs up while
+        the storey above is not visited; True when the map changed."""
+        st = self.state
+        cfg, omap = st.config, st.map
+        if omap.edge_top is None or st.storey + 1 in st.visited_storeys:
+            return False
+        flights = find_side_flights(
+            omap.edge_top, omap.frame, omap.explored_bounds(), (float(gps[0]), float(gps[1])), cfg
+        )
+        marked = False
+        for flight in flights:
+            # a flight up starts from floor: in front of its foot the agent has seen free floor
+            # (a balustrade seen going down through a stairwell climbs too, but ends in the hole)
+            before = flight.before_foot(cfg.side_flight_floor_check_m)
+            r, c = omap.frame.to_cell(*before)
+            if not omap.frame.inside(r, c) or not omap.is_free_floor(int(r), int(c)):
+                continue
+            omap.mark_polygon_stairs(flight.footprint(cfg), STAIRS_UP)
+            marked = True
+        return marked
 
     def new_storey(self) -> None:
         """The agent changed storey: targets on the old one are meaningless."""

@@ -15,6 +15,7 @@ import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.geometry import GridFrame, camera_points, pixel_rays, to_agent_frame
+from objnav_mj.agent.side_flights import top_edges
 from objnav_mj.agent.stairs import classify_steps, floor_drops
 from objnav_mj.types import CameraIntrinsics
 
@@ -52,6 +53,8 @@ class ObstacleMap:
         self.inflated = np.zeros((n, n), np.uint8)
         self.stairs = np.zeros((n, n), np.uint8)  # STAIRS_UP / STAIRS_DOWN where seen
         self.has_stairs = False
+        # highest balustrade-like top edge per cell (side_flights.py); made on first use
+        self.edge_top: np.ndarray | None = None
         self.stair_close_cells = max(int(round(config.stair_close_m * config.cells_per_metre)), 1)
         self.inflate_cells = int(math.ceil(config.agent_radius * config.cells_per_metre))
         self._kernel = disk(self.inflate_cells)
@@ -73,7 +76,8 @@ class ObstacleMap:
         `standing`: how high the agent's feet are above this storey's floor (0 on the floor,
         a tread's height on stairs, negative on the stairs below it); heights are taken from
         the storey's floor, the obstacle band from the agent's feet. `drops`: look for the
-        floor ending in a drop (stairs down; only with storeys known: a 3-D GPS).
+        floor ending in a drop (stairs down) and keep the top edges a flight seen from the
+        side shows (only with storeys known: a 3-D GPS).
         """
         cfg = self.config
         stride = cfg.depth_stride
@@ -103,6 +107,8 @@ class ObstacleMap:
                 self._mark_drops(edges, left_slope, gps, heading)
             else:
                 edges = None
+        if drops and cfg.side_flights and abs(standing) <= cfg.drop_floor_tol_m:
+            self._mark_top_edges(fwd, left, valid, height, scale, gps, heading)
         # obstacles
         x, y = to_agent_frame(fwd[band], left[band], gps, heading)
         rows, cols = self.frame.to_cell(x, y)
@@ -151,6 +157,29 @@ class ObstacleMap:
             agent_xy=(float(gps[0]), float(gps[1])),
             heading=float(heading),
         )
+
+    def _mark_top_edges(
+        self,
+        fwd: np.ndarray,
+        left: np.ndarray,
+        valid: np.ndarray,
+        height: np.ndarray,
+        scale: np.ndarray,
+        gps: np.ndarray,
+        heading: float,
+    ) -> None:
+        """Keep the highest top-edge point per cell (a balustrade's climbing top)."""
+        edge = top_edges(fwd * scale[None, :], valid, height, self.config)
+        if not edge.any():
+            return
+        x, y = to_agent_frame(fwd[edge], left[edge], gps, heading)
+        rows, cols = self.frame.to_cell(x, y)
+        keep = self.frame.inside(rows, cols)
+        if not keep.any():
+            return
+        if self.edge_top is None:
+            self.edge_top = np.full((self.frame.size, self.frame.size), np.nan, np.float32)
+        np.fmax.at(self.edge_top, (rows[keep], cols[keep]), height[edge][keep].astype(np.float32))
 
     def _mark_drops(
         self, drops: np.ndarray, left_slope: np.ndarray, gps: np.ndarray, heading: float
@@ -202,6 +231,29 @@ class ObstacleMap:
         mask = sub == kind
         self.explored[r0:r1, c0:c1][mask] = 1
         self.obstacle[r0:r1, c0:c1][mask] = 0
+
+    def mark_polygon_stairs(self, corners_xy: np.ndarray, kind: int) -> None:
+        """Cells inside a polygon (agent-frame corners, (N, 2)) become stairs of `kind`:
+        walkable, explored, no obstacle (a flight found from its side)."""
+        rows, cols = self.frame.to_cell(corners_xy[:, 0], corners_xy[:, 1])
+        n = self.frame.size
+        r0, r1 = max(int(rows.min()), 0), min(int(rows.max()) + 1, n)
+        c0, c1 = max(int(cols.min()), 0), min(int(cols.max()) + 1, n)
+        if r1 <= r0 or c1 <= c0:
+            return
+        poly = np.zeros((r1 - r0, c1 - c0), np.uint8)
+        pts = np.stack([cols - c0, rows - r0], axis=1).astype(np.int32)
+        cv2.fillPoly(poly, [pts], 1)
+        mask = poly > 0
+        if not mask.any():
+            return
+        self.has_stairs = True
+        self.stairs[r0:r1, c0:c1][mask] = kind
+        self.explored[r0:r1, c0:c1][mask] = 1
+        self.obstacle[r0:r1, c0:c1][mask] = 0
+        m = self.inflate_cells + 1
+        self._refresh_inflated(max(r0 - m, 0), min(r1 + m, n), max(c0 - m, 0), min(c1 + m, n))
+        self._grow_bounds(r0, r1, c0, c1, poly, np.zeros(0, bool), rows[:0], cols[:0])
 
     def mark_blocked(self, gps: np.ndarray, heading: float, ahead_m: float) -> None:
         """A forward step was blocked: put a small obstacle just ahead of the agent."""
@@ -262,6 +314,12 @@ class ObstacleMap:
     def navigable(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
         """Explored, not within agent_radius of an obstacle (bool), for a window."""
         return (self.explored[r0:r1, c0:c1] > 0) & (self.inflated[r0:r1, c0:c1] == 0)
+
+    def is_free_floor(self, row: int, col: int) -> bool:
+        """Explored, no obstacle and no stairs at a cell (floor the agent has seen)."""
+        return bool(
+            self.explored[row, col] and not self.obstacle[row, col] and not self.stairs[row, col]
+        )
 
     def is_free_ahead(self, gps: np.ndarray, heading: float, distance: float) -> bool:
         """True when the cells swept by a straight move of `distance` are not inflated."""

@@ -75,6 +75,12 @@ scoring:
     turn_right: {bias: 0.08, related_right: 0.55, clearance_right: 0.12}
     backward: {bias: 0.02, boxed_in: 0.6, unpromising: 0.2}
   blocked_ahead: {within_m: 0.35, forward_factor: 0.2}  # an obstacle this close cuts forward
+  # stairs seen in a third (the share of its rays meeting stair cells within stairs_ray_m)
+  # times (1 - room typicality), only with storeys known: the stairs_* terms, which a table
+  # may weight under actions (unweighted here: docs/vlm.md, Stairs)
+  fov_deg: 79.0
+  stairs_ray_m: 4.0
+  stairs_rays: 5
   target_ahead_forward: 1.2      # forward is at least this with the target in the centre third
   turning_loop:                  # the last actions alternate L/R or repeat one turn
     history: 10

@@ -30,7 +30,7 @@ from objnav_mj.errors import format_validation_error
 from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
-from objnav_mj.vlm.map_image import OBSTACLE
+from objnav_mj.vlm.map_image import OBSTACLE, STAIRS
 from objnav_mj.vlm.prompts import action_phrase, target_name
 
 PRIOR_NAME = "prior-scorer (no VLM)"
@@ -48,6 +48,9 @@ TERMS: tuple[str, ...] = (
     "room_typicality",  # how typical the target is in the named room, 0..1
     "boxed_in",  # 1 when blocked ahead and on both sides, else 0
     "unpromising",  # 1 - room_typicality when nothing related is in view, else 0
+    "stairs_center",  # stairs seen in the centre third x (1 - room_typicality); storeys known
+    "stairs_left",
+    "stairs_right",
 )
 """The named terms an action's score may weight (cooccurrence.yaml, scoring.actions)."""
 
@@ -115,6 +118,9 @@ class ScoringWeights(_Model):
     blocked_ahead: BlockedAhead
     target_ahead_forward: float
     turning_loop: TurningLoop
+    fov_deg: float = 79.0  # the camera's horizontal field of view: the thirds' rays
+    stairs_ray_m: float = 4.0  # stairs this far along a third's rays count as seen there
+    stairs_rays: int = 5  # rays per third
 
     @model_validator(mode="after")
     def _check_actions(self) -> ScoringWeights:
@@ -227,6 +233,34 @@ def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> f
     return float(np.argmax(hit)) / cpm
 
 
+def stairs_in_thirds(
+    context: PerceptionContext, fov_deg: float, max_ray_m: float, rays: int
+) -> dict[str, float]:
+    """Per image third, the share of its rays (over the agent's map, from the agent) that meet
+    stair cells before an obstacle within `max_ray_m`; all 0 without a map."""
+    out = {r: 0.0 for r in REGIONS}
+    grid, cell = context.obstacle_map, context.agent_cell
+    if grid is None or cell is None or not (grid == STAIRS).any():
+        return out
+    half = math.radians(fov_deg) / 2.0
+    edges = {"left": (half / 3, half), "center": (-half / 3, half / 3), "right": (-half, -half / 3)}
+    n = int(max_ray_m * float(context.cells_per_metre))
+    ts = np.arange(1, n + 1)
+    for region, (lo, hi) in edges.items():
+        hits = 0
+        for a in np.linspace(lo, hi, rays):
+            angle = context.agent_heading + float(a)
+            rows = np.round(cell[0] + ts * math.sin(angle)).astype(int)
+            cols = np.round(cell[1] + ts * math.cos(angle)).astype(int)
+            inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
+            line = grid[rows[inside], cols[inside]]
+            blocked = np.flatnonzero(line == OBSTACLE)
+            line = line[: blocked[0]] if blocked.size else line
+            hits += bool((line == STAIRS).any())
+        out[region] = hits / rays
+    return out
+
+
 def turning_loop(action_history: list[str], loop: TurningLoop) -> bool:
     """Whether the recent actions alternate left/right or repeat one turn (the agent is stuck
     turning in place), judged from the prompt's action words."""
@@ -330,6 +364,15 @@ class PriorBackend:
             "boxed_in": 1.0 if space.boxed else 0.0,
             "unpromising": (1.0 - p_room) if max(rel.values()) < w.related_threshold else 0.0,
         }
+        # stairs lead to another floor: worth going when the target is not typical here (only
+        # said when the agent can tell floors apart: its context names the storey)
+        stairs = (
+            stairs_in_thirds(context, w.fov_deg, w.stairs_ray_m, w.stairs_rays)
+            if context.storey is not None
+            else dict.fromkeys(REGIONS, 0.0)
+        )
+        for region in REGIONS:
+            terms[f"stairs_{region}"] = stairs[region] * (1.0 - p_room)
         scores = {a: w.score(a, terms) for a in SCORE_KEYS}
         if space.have_map and space.ahead_m < w.blocked_ahead.within_m:
             scores["forward"] *= w.blocked_ahead.forward_factor

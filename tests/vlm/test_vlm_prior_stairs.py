@@ -1,0 +1,88 @@
+"""The prior scorer's stairs terms: stairs seen in a third lead to another floor, worth going
+to when the target is not typical here, and only said when the agent can tell floors apart.
+The shipped table leaves them unweighted (docs/vlm.md); a table that weights them uses them."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from importlib.resources import files
+
+import numpy as np
+import pytest
+
+from objnav_mj.vlm import PerceptionContext, VLMRequest, parse_response
+from objnav_mj.vlm.backends.prior import CooccurrenceTable, PriorBackend, stairs_in_thirds
+from objnav_mj.vlm.map_image import FREE, OBSTACLE, STAIRS
+
+EXACT = dict(room_error=0, can_be_found_error=0, found_error=0, score_noise=0, format_error=0)
+
+
+def _ctx(grid: np.ndarray, storey: int | None = 0, heading: float = 0.0) -> PerceptionContext:
+    return PerceptionContext(
+        target="bed",
+        obstacle_map=grid,
+        agent_cell=(100, 100),
+        agent_heading=heading,
+        storey=storey,
+    )
+
+
+def _stairs_ahead(at_cells: int = 40, wall_before: bool = False) -> np.ndarray:
+    """Open floor with a flight `at_cells` (20 per metre) along +x, across the centre third."""
+    grid = np.full((200, 200), FREE, np.uint8)
+    grid[90:111, 100 + at_cells : 100 + at_cells + 10] = STAIRS
+    if wall_before:
+        grid[:, 100 + at_cells - 5] = OBSTACLE
+    return grid
+
+
+def _stairs_table(tmp_path) -> CooccurrenceTable:
+    """The shipped table with 0.4 on each stairs term."""
+    import yaml
+
+    raw = yaml.safe_load(files("objnav_mj.vlm").joinpath("cooccurrence.yaml").read_text())
+    actions = raw["scoring"]["actions"]
+    actions["forward"]["stairs_center"] = 0.4
+    actions["turn_left"]["stairs_left"] = 0.4
+    actions["turn_right"]["stairs_right"] = 0.4
+    path = tmp_path / "stairs.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    return CooccurrenceTable.load(path)
+
+
+def _scores(ctx: PerceptionContext, table: CooccurrenceTable | None = None) -> dict[str, float]:
+    backend = PriorBackend(**EXACT, table=table)
+    reply = backend.complete(VLMRequest(prompt="p", images=[], context=ctx))
+    return parse_response(reply.text).scores
+
+
+def test_stairs_are_found_in_the_third_they_lie_in():
+    ctx = _ctx(_stairs_ahead())
+    shares = stairs_in_thirds(ctx, 79.0, 4.0, 5)
+    assert shares["center"] == 1.0 and shares["left"] <= 0.2 and shares["right"] <= 0.2
+    turned = dataclasses.replace(ctx, agent_heading=-math.radians(26.0))  # stairs to the left
+    shares = stairs_in_thirds(turned, 79.0, 4.0, 5)
+    assert shares["left"] > 0 and shares["right"] == 0.0
+
+
+@pytest.mark.parametrize(
+    "grid", [_stairs_ahead(at_cells=100), _stairs_ahead(wall_before=True)], ids=["far", "walled"]
+)
+def test_stairs_too_far_or_behind_a_wall_are_not_seen(grid):
+    assert stairs_in_thirds(_ctx(grid), 79.0, 4.0, 5)["center"] == 0.0
+
+
+def test_weighted_stairs_ahead_raise_forward_when_storeys_are_known(tmp_path):
+    table = _stairs_table(tmp_path)
+    plain = _scores(_ctx(np.full((200, 200), FREE, np.uint8)), table)
+    stairs = _scores(_ctx(_stairs_ahead()), table)
+    assert stairs["forward"] > plain["forward"] + 0.05
+
+
+def test_without_storeys_or_weights_the_stairs_change_nothing(tmp_path):
+    table = _stairs_table(tmp_path)
+    plain = _scores(_ctx(np.full((200, 200), FREE, np.uint8), storey=None), table)
+    assert _scores(_ctx(_stairs_ahead(), storey=None), table) == plain
+    shipped = _scores(_ctx(np.full((200, 200), FREE, np.uint8)))
+    assert _scores(_ctx(_stairs_ahead())) == shipped
