@@ -306,10 +306,16 @@ class AgentConfig(BaseModel):
         "balustrade seen going down through a stairwell has the hole there)",
     )
     side_flight_mark_from_m: float = Field(
-        0.15, ge=0, description="the stairs strip starts this far behind the seen side"
+        0.25, ge=0, description="the stairs strip starts this far behind the seen side"
     )
     side_flight_mark_width_m: float = Field(
-        0.6, gt=0, description="width of the stairs strip (flights are >= 0.9 m wide)"
+        0.5,
+        gt=0,
+        description="width of the stairs strip (flights are >= 0.9 m wide: it keeps off the "
+        "balustrade and the wall)",
+    )
+    side_flight_same_m: float = Field(
+        0.5, gt=0, description="a flight whose foot is this near one marked before is that one"
     )
     side_flight_mark_max_m: float = Field(
         2.5, gt=0, description="the strip runs at most this far up from the foot"

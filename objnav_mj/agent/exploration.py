@@ -67,6 +67,9 @@ class FrontierExploration(ExplorationStrategy):
         super().__init__(state)
         self.patrol_xy: tuple[float, float] | None = None
         self.flight = FlightWalk(state)
+        # feet of the side flights marked so far, per storey: each is marked once, so blocked
+        # steps that map its strip's obstacles later are not wiped by marking it again
+        self.side_feet: dict[int, list[tuple[float, float]]] = {}
 
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         """Set each frontier's `value` (higher = more promising); default: all equal."""
@@ -151,7 +154,10 @@ class FrontierExploration(ExplorationStrategy):
             omap.edge_top, omap.frame, omap.explored_bounds(), (float(gps[0]), float(gps[1])), cfg
         )
         marked = False
+        feet = self.side_feet.setdefault(st.storey, [])
         for flight in flights:
+            if is_blacklisted(flight.foot_xy, feet, cfg.side_flight_same_m):
+                continue  # marked before
             # a flight up starts from floor: in front of its foot the agent has seen free floor
             # (a balustrade seen going down through a stairwell climbs too, but ends in the hole)
             before = flight.before_foot(cfg.side_flight_floor_check_m)
@@ -159,6 +165,7 @@ class FrontierExploration(ExplorationStrategy):
             if not omap.frame.inside(r, c) or not omap.is_free_floor(int(r), int(c)):
                 continue
             omap.mark_polygon_stairs(flight.footprint(cfg), STAIRS_UP)
+            feet.append(flight.foot_xy)
             marked = True
         return marked
 
