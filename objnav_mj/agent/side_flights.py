@@ -90,12 +90,20 @@ def find_side_flights(
         return []
     # points sampled a few cells apart along the edge: join them into one group
     joined = cv2.dilate(seen.astype(np.uint8), np.ones((3, 3), np.uint8))
-    n, labels = cv2.connectedComponents(joined, connectivity=8)
+    _, labels = cv2.connectedComponents(joined, connectivity=8)
+    # the seen cells of every group at once, in row-major order within each group (one sort
+    # instead of a pass over the window per group)
+    flat = np.flatnonzero(seen.ravel())
+    lab = labels.ravel()[flat]
+    order = np.argsort(lab, kind="stable")
+    flat, lab = flat[order], lab[order]
+    cuts = np.flatnonzero(np.diff(lab)) + 1
+    width = seen.shape[1]
     out: list[SideFlight] = []
-    for k in range(1, n):
-        rows, cols = np.nonzero((labels == k) & seen)
-        if rows.size < cfg.side_flight_min_cells:
+    for part in np.split(flat, cuts):
+        if part.size < cfg.side_flight_min_cells:
             continue
+        rows, cols = part // width, part % width
         x, y = frame.to_xy(rows + r0, cols + c0)
         flight = _fit_flight(np.stack([x, y], axis=1), sub[rows, cols], observer_xy, cfg)
         if flight is not None:
