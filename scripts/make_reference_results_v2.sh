@@ -10,7 +10,8 @@
 # (agent.detector=learned); each is compared with its gt_noisy twin in
 # results/val/detectors/<agent>/ (paired differences on the same episodes). full_storeys and
 # frontier_storeys run the storey-aware presets (configs/<name>.yaml: 3-D GPS, one map per
-# storey); they are compared with each other in results/val/storey_presets/.
+# storey); they are compared with each other in results/val/storey_presets/, and full_storeys
+# with the default 2-D full in results/val/storey_ablation/.
 #
 # Runs go to runs/val-<agent>/ (resumable: rerun the script after a crash); each run's wall time
 # is printed; only config.yaml, episodes.jsonl and the report tables are copied into
@@ -58,6 +59,10 @@ if [ -d "${dest}/full_storeys" ] && [ -d "${dest}/frontier_storeys" ]; then
   objnav-bench compare "${dest}/full_storeys" "${dest}/frontier_storeys" \
     --title "v2 val (300 episodes): storey-aware presets (3-D GPS), full vs frontier" \
     --out "${dest}/storey_presets" > /dev/null
+  # the storeys ablation: the same full agent without a 3-D GPS (one map for every floor)
+  [ -d "${dest}/full" ] && objnav-bench compare "${dest}/full_storeys" "${dest}/full" \
+    --title "v2 val (300 episodes): full with storeys (3-D GPS, per-storey maps) vs the default 2-D full" \
+    --out "${dest}/storey_ablation" > /dev/null
   python scripts/breakdown.py "${dest}/full_storeys" "${dest}/frontier_storeys" \
     --episodes episodes/val.json.gz --out "${dest}/storey_presets/storeys.md" > /dev/null
 fi
