@@ -90,11 +90,12 @@ class ObstacleMap:
         band = valid & (height >= lo) & (height <= hi)
         left_slope, _, _ = pixel_rays(intr, stride)
         scale = np.sqrt(1.0 + left_slope.astype(np.float64) ** 2)
+        horizontal = fwd * scale[None, :]  # horizontal distance of each point from the camera
         below = valid & (height < standing - cfg.obstacle_min_height)
         if cfg.stairs_from_depth and (bool(band.any()) or bool(below.any())):
             r, c = self.frame.to_cell(gps[0], gps[1])
             on_flight = self.has_stairs and bool(self.stairs[int(r), int(c)])
-            steps = classify_steps(fwd * scale[None, :], height, valid, standing, cfg, on_flight)
+            steps = classify_steps(horizontal, height, valid, standing, cfg, on_flight)
             on_stairs = steps.up | steps.down
             if on_stairs.any():
                 band &= ~on_stairs
@@ -102,13 +103,13 @@ class ObstacleMap:
                 self._mark_stairs(fwd, left, gps, heading, steps.down, STAIRS_DOWN)
         edges = None
         if drops and cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
-            edges = floor_drops(fwd * scale[None, :], height - standing, valid, cfg)
+            edges = floor_drops(horizontal, height - standing, valid, cfg)
             if np.isfinite(edges).any():
                 self._mark_drops(edges, left_slope, gps, heading)
             else:
                 edges = None
         if drops and cfg.side_flights and abs(standing) <= cfg.drop_floor_tol_m:
-            self._mark_top_edges(fwd, left, valid, height, scale, gps, heading)
+            self._mark_top_edges(fwd, left, horizontal, valid, height, gps, heading)
         # obstacles
         x, y = to_agent_frame(fwd[band], left[band], gps, heading)
         rows, cols = self.frame.to_cell(x, y)
@@ -162,14 +163,14 @@ class ObstacleMap:
         self,
         fwd: np.ndarray,
         left: np.ndarray,
+        horizontal: np.ndarray,
         valid: np.ndarray,
         height: np.ndarray,
-        scale: np.ndarray,
         gps: np.ndarray,
         heading: float,
     ) -> None:
         """Keep the highest top-edge point per cell (a balustrade's climbing top)."""
-        edge = top_edges(fwd * scale[None, :], valid, height, self.config)
+        edge = top_edges(horizontal, valid, height, self.config)
         if not edge.any():
             return
         x, y = to_agent_frame(fwd[edge], left[edge], gps, heading)
@@ -216,7 +217,6 @@ class ObstacleMap:
         rows, cols = rows[keep], cols[keep]
         if rows.size == 0:
             return
-        self.has_stairs = True
         self.stairs[rows, cols] = kind
         # close the gaps between the sampled rows of treads (far treads are hit by few
         # points), so side glances at the flight cannot leave obstacles between them
@@ -226,11 +226,15 @@ class ObstacleMap:
         c0, c1 = max(int(cols.min()) - m, 0), min(int(cols.max()) + m + 1, n)
         sub = self.stairs[r0:r1, c0:c1]
         closed = cv2.morphologyEx((sub == kind).astype(np.uint8), cv2.MORPH_CLOSE, disk(m)) > 0
-        fill = closed & (sub == 0)
-        sub[fill] = kind
-        mask = sub == kind
-        self.explored[r0:r1, c0:c1][mask] = 1
-        self.obstacle[r0:r1, c0:c1][mask] = 0
+        self._set_stairs(r0, r1, c0, c1, (sub == kind) | (closed & (sub == 0)), kind)
+
+    def _set_stairs(self, r0: int, r1: int, c0: int, c1: int, cells: np.ndarray, kind: int) -> None:
+        """`cells` (a mask of the window [r0:r1, c0:c1]) become stairs of `kind`: walkable,
+        explored, no obstacle."""
+        self.has_stairs = True
+        self.stairs[r0:r1, c0:c1][cells] = kind
+        self.explored[r0:r1, c0:c1][cells] = 1
+        self.obstacle[r0:r1, c0:c1][cells] = 0
 
     def mark_polygon_stairs(self, corners_xy: np.ndarray, kind: int) -> None:
         """Cells inside a polygon (agent-frame corners, (N, 2)) become stairs of `kind`:
@@ -247,10 +251,7 @@ class ObstacleMap:
         mask = poly > 0
         if not mask.any():
             return
-        self.has_stairs = True
-        self.stairs[r0:r1, c0:c1][mask] = kind
-        self.explored[r0:r1, c0:c1][mask] = 1
-        self.obstacle[r0:r1, c0:c1][mask] = 0
+        self._set_stairs(r0, r1, c0, c1, mask, kind)
         m = self.inflate_cells + 1
         self._refresh_inflated(max(r0 - m, 0), min(r1 + m, n), max(c0 - m, 0), min(c1 + m, n))
         self._grow_bounds(r0, r1, c0, c1, poly, np.zeros(0, bool), rows[:0], cols[:0])

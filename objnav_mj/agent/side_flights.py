@@ -8,11 +8,11 @@ in the image. Top edges of furniture, doors and walls are level; the top of a ba
 along a straight line at the flight's slope (a riser of at most 0.18 m per tread of at least
 0.28 m: about 0.6). The map keeps the highest top-edge point per cell (`ObstacleMap.edge_top`);
 each thin, straight group of them whose height grows linearly along it at such a slope is a
-flight. Its foot is where the line comes down to handrail height (building codes put the
-handrail 0.86-1.0 m above the nosings), and the flight itself lies on the far side of the line
-from where the agent saw it. The explorer makes a point in front of the foot a frontier and,
-once there, turns up the flight, so that the column profiles see its treads (docs/agent.md,
-Storeys and stairs).
+flight. Its foot is where the line comes down to the floor (to handrail height when only the
+balustrade was seen: building codes put the handrail 0.86-1.0 m above the nosings), and the
+flight itself lies on the far side of the line from where the agent saw it: the explorer marks
+a strip there, from the foot up, as stairs up, so its flight frontier and flight walk take
+over as for a flight seen from its foot (docs/agent.md, Storeys and stairs).
 """
 
 from __future__ import annotations

@@ -46,3 +46,17 @@ def corridor(state: EpisodeState, x0: float = -1.0, x1: float = 4.0, half_w: flo
     paint(state, x0, x1, -half_w, half_w, "free")
     paint(state, x0, x1, half_w, half_w + 0.1, "obstacle")
     paint(state, x0, x1, -half_w - 0.1, -half_w, "obstacle")
+
+
+def run_until_stop(agent, world, goal: str, max_steps: int):  # noqa: ANN001, ANN201
+    """Step a reset agent in a synthetic world until it calls STOP or `max_steps` pass; the
+    last action (None when no step ran)."""
+    from objnav_mj.types import Action
+
+    action = None
+    for _ in range(max_steps):
+        action = agent.act(world.observe(goal))
+        if action == Action.STOP:
+            break
+        world.step(action)
+    return action

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from agent_testkit import run_until_stop
 
 from objnav_mj.agent import AgentConfig, make_agent
 from objnav_mj.agent.mapping import STAIRS_UP, ObstacleMap
@@ -154,12 +155,7 @@ def _climbs_from_the_side(side_flights: bool) -> tuple[int, bool]:
     config = AgentConfig(variant="frontier", depth_stride=2, side_flights=side_flights)
     agent = make_agent(config)
     agent.reset("bed", intr, world.camera_height, seed=0)
-    action = None
-    for _ in range(300):
-        action = agent.act(world.observe("bed"))
-        if action == Action.STOP:
-            break
-        world.step(action)
+    action = run_until_stop(agent, world, "bed", 300)
     return agent.state.storey, action == Action.STOP and agent.step_records[-1].mode == "goal"
 
 

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from agent_testkit import episode_state, paint
+from agent_testkit import episode_state, paint, run_until_stop
 
 from objnav_mj.agent import AgentConfig, make_agent
 from objnav_mj.agent.exploration import FlightWalk, NearestFrontier
@@ -199,12 +199,7 @@ def test_the_frontier_agent_climbs_to_the_goal_upstairs():
     world.__post_init__()
     agent = make_agent(AgentConfig(variant="frontier", depth_stride=2))
     agent.reset("bed", intr, world.camera_height, seed=0)
-    action = None
-    for _ in range(200):
-        action = agent.act(world.observe("bed"))
-        if action == Action.STOP:
-            break
-        world.step(action)
+    action = run_until_stop(agent, world, "bed", 200)
     storeys = [r.storey for r in agent.step_records]
     assert world.z == pytest.approx(3.0) and agent.state.storey == 1
     assert storeys[0] == 0 and storeys[-1] == 1 and storeys.index(1) > 10
@@ -270,13 +265,7 @@ def _run(world: BoxWorld, steps: int) -> tuple[Action | None, object]:
     intr = world.intrinsics
     agent = make_agent(AgentConfig(variant="frontier", depth_stride=2))
     agent.reset("bed", intr, world.camera_height, seed=0)
-    action = None
-    for _ in range(steps):
-        action = agent.act(world.observe("bed"))
-        if action == Action.STOP:
-            break
-        world.step(action)
-    return action, agent
+    return run_until_stop(agent, world, "bed", steps), agent
 
 
 def _near_bed(world: BoxWorld) -> bool:

@@ -214,23 +214,30 @@ class CooccurrenceTable:
         return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b) + 1e-9))
 
 
-def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
-    """Free distance (m) from the agent along map angle `angle` until an obstacle cell, capped
-    at `max_ray_m`; unknown cells count as open. None without a map."""
+def _ray(
+    context: PerceptionContext, angle: float, max_ray_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The map cells one cell apart along map angle `angle` from the agent out to `max_ray_m`:
+    (values of those inside the map, whether each step is inside). Needs a map."""
     grid, cell = context.obstacle_map, context.agent_cell
-    if grid is None or cell is None:
-        return None
-    cpm = float(context.cells_per_metre)
-    n = int(max_ray_m * cpm)
-    ts = np.arange(1, n + 1)
+    ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
     rows = np.round(cell[0] + ts * math.sin(angle)).astype(int)
     cols = np.round(cell[1] + ts * math.cos(angle)).astype(int)
     inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
-    hit = np.zeros(n, dtype=bool)
-    hit[inside] = grid[rows[inside], cols[inside]] == OBSTACLE
+    return grid[rows[inside], cols[inside]], inside
+
+
+def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
+    """Free distance (m) from the agent along map angle `angle` until an obstacle cell, capped
+    at `max_ray_m`; unknown cells count as open. None without a map."""
+    if context.obstacle_map is None or context.agent_cell is None:
+        return None
+    values, inside = _ray(context, angle, max_ray_m)
+    hit = np.zeros(inside.size, dtype=bool)
+    hit[inside] = values == OBSTACLE
     if not hit.any():
         return max_ray_m
-    return float(np.argmax(hit)) / cpm
+    return float(np.argmax(hit)) / float(context.cells_per_metre)
 
 
 def stairs_in_thirds(
@@ -244,16 +251,10 @@ def stairs_in_thirds(
         return out
     half = math.radians(fov_deg) / 2.0
     edges = {"left": (half / 3, half), "center": (-half / 3, half / 3), "right": (-half, -half / 3)}
-    n = int(max_ray_m * float(context.cells_per_metre))
-    ts = np.arange(1, n + 1)
     for region, (lo, hi) in edges.items():
         hits = 0
         for a in np.linspace(lo, hi, rays):
-            angle = context.agent_heading + float(a)
-            rows = np.round(cell[0] + ts * math.sin(angle)).astype(int)
-            cols = np.round(cell[1] + ts * math.cos(angle)).astype(int)
-            inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
-            line = grid[rows[inside], cols[inside]]
+            line, _ = _ray(context, context.agent_heading + float(a), max_ray_m)
             blocked = np.flatnonzero(line == OBSTACLE)
             line = line[: blocked[0]] if blocked.size else line
             hits += bool((line == STAIRS).any())
