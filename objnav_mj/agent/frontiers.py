@@ -37,19 +37,23 @@ def group_frontiers(mask: np.ndarray, min_cells: int) -> list[Frontier]:
     n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
     if n <= 1:
         return []
-    flat = labels.ravel()
-    idx = np.flatnonzero(flat)
-    order = np.argsort(flat[idx], kind="stable")
-    idx = idx[order]
-    lab = flat[idx]
-    cuts = np.flatnonzero(np.diff(lab)) + 1
     out = []
     w = mask.shape[1]
-    for part in np.split(idx, cuts):
+    for part in cells_by_label(labels, labels > 0):
         if part.size < min_cells:
             continue
         out.append(Frontier(rows=part // w, cols=part % w))
     return out
+
+
+def cells_by_label(labels: np.ndarray, cells: np.ndarray) -> list[np.ndarray]:
+    """Flat indices of the `cells` (a bool mask) grouped by their label, groups in label order,
+    row-major within a group: one sort instead of a pass over the grid per label."""
+    flat = np.flatnonzero(cells.ravel())
+    lab = labels.ravel()[flat]
+    order = np.argsort(lab, kind="stable")
+    flat, lab = flat[order], lab[order]
+    return np.split(flat, np.flatnonzero(np.diff(lab)) + 1)
 
 
 def choose_waypoint(f: Frontier, reachable: np.ndarray) -> tuple[int, int] | None:

@@ -24,6 +24,7 @@ import cv2
 import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.frontiers import cells_by_label
 from objnav_mj.agent.geometry import GridFrame
 
 
@@ -91,16 +92,9 @@ def find_side_flights(
     # points sampled a few cells apart along the edge: join them into one group
     joined = cv2.dilate(seen.astype(np.uint8), np.ones((3, 3), np.uint8))
     _, labels = cv2.connectedComponents(joined, connectivity=8)
-    # the seen cells of every group at once, in row-major order within each group (one sort
-    # instead of a pass over the window per group)
-    flat = np.flatnonzero(seen.ravel())
-    lab = labels.ravel()[flat]
-    order = np.argsort(lab, kind="stable")
-    flat, lab = flat[order], lab[order]
-    cuts = np.flatnonzero(np.diff(lab)) + 1
     width = seen.shape[1]
     out: list[SideFlight] = []
-    for part in np.split(flat, cuts):
+    for part in cells_by_label(labels, seen):
         if part.size < cfg.side_flight_min_cells:
             continue
         rows, cols = part // width, part % width
