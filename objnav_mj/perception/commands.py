@@ -122,7 +122,13 @@ def build_detector_data(
     "--init-from",
     type=click.Path(path_type=Path, dir_okay=False, exists=True),
     default=None,
-    help="warm start from this checkpoint's weights (fresh optimiser and schedule)",
+    help="warm start from this checkpoint's weights (fresh optimiser and schedule); a .pt "
+    "checkpoint, or an exported .onnx model (e.g. the committed detector; needs --freeze-bn)",
+)
+@click.option(
+    "--freeze-bn",
+    is_flag=True,
+    help="keep the batch norms' statistics fixed (required to train on from an .onnx)",
 )
 @click.option("--max-minutes", type=float, default=None, help="checkpoint and stop after this")
 @click.option("--arch", type=click.Choice(["fpn", "unet"]), default="fpn", show_default=True)
@@ -153,6 +159,7 @@ def train_detector(
     resume: bool,
     oversample_power: float,
     init_from: Path | None,
+    freeze_bn: bool,
     max_minutes: float | None,
     arch: str,
     dice_weight: float,
@@ -180,6 +187,7 @@ def train_detector(
             init_from=None if init_from is None else str(init_from.resolve()),
             arch=arch,
             dice_weight=dice_weight,
+            freeze_bn=freeze_bn,
         )
         summary = train(data_dir, out_dir, cfg, resume=resume, max_minutes=max_minutes)
         click.echo(

@@ -23,6 +23,7 @@ from objnav_mj.agent.learned_detector import network_input
 from objnav_mj.errors import ObjnavError
 from objnav_mj.perception.dataset import load_frames, load_spec
 from objnav_mj.perception.model import make_model, num_params
+from objnav_mj.perception.onnx_weights import load_onnx_weights, onnx_training_facts
 from objnav_mj.types import TARGET_CATEGORIES
 
 log = logging.getLogger(__name__)
@@ -54,12 +55,16 @@ class TrainConfig:
     # > 0: frames are drawn with probability ~ max over their classes of
     # (1 / frames showing the class) ** power, so chairs and toilets are seen more often
     oversample_power: float = 0.0
-    # warm start: the weights (not the optimiser or schedule) of this checkpoint
+    # warm start: the weights (not the optimiser or schedule) of this checkpoint (.pt), or
+    # of an exported model (.onnx: its batch norms are folded, so freeze_bn is required)
     init_from: str | None = None
     arch: str = "fpn"  # fpn (SegNet) | unet (skips decoded to stride 1)
     # > 0: adds this times the soft Dice loss of the non-background classes present in the
     # batch, which weighs a thin chair as much as a bed (cross-entropy weighs pixels)
     dice_weight: float = 0.0
+    # batch norms keep their running statistics (eval mode) while the rest trains: how a
+    # net recovered from its ONNX export (statistics folded into the convs) is trained on
+    freeze_bn: bool = False
 
 
 def warm_start(model: torch.nn.Module, weights: dict[str, torch.Tensor]) -> int:
@@ -81,6 +86,15 @@ def warm_start(model: torch.nn.Module, weights: dict[str, torch.Tensor]) -> int:
     own.update(same)
     model.load_state_dict(own)
     return len(same)
+
+
+def training_mode(model: torch.nn.Module, freeze_bn: bool) -> None:
+    """Train mode, with the batch norms left in eval mode (fixed statistics) if freeze_bn."""
+    model.train()
+    if freeze_bn:
+        for m in model.modules():
+            if isinstance(m, torch.nn.BatchNorm2d):
+                m.eval()
 
 
 def split_houses(house: np.ndarray, holdout: int) -> tuple[np.ndarray, np.ndarray]:
@@ -198,6 +212,7 @@ def holdout_confusions(
     model: torch.nn.Module, frames: dict[str, np.ndarray], idx: np.ndarray, num_classes: int
 ) -> dict[float, np.ndarray]:
     """Confusion matrix per candidate threshold (pixels under it count as background)."""
+    modes = [m.training for m in model.modules()]
     model.eval()
     out = {t: np.zeros((num_classes, num_classes), np.int64) for t in THRESHOLDS}
     for b in range(0, len(idx), 32):
@@ -209,7 +224,8 @@ def holdout_confusions(
         for t in THRESHOLDS:
             p = np.where(conf >= t, pred, 0)
             out[t] += confusion(p, frames["label"][j], num_classes)
-    model.train()
+    for m, mode in zip(model.modules(), modes, strict=True):
+        m.train(mode)
     return out
 
 
@@ -247,7 +263,15 @@ def train(
     probs = frame_probabilities(frames["label"][train_idx], nc, cfg.oversample_power)
     torch.manual_seed(cfg.seed)
     model = make_model(cfg.arch, nc, cfg.width)
-    if cfg.init_from is not None:
+    if cfg.init_from is not None and cfg.init_from.endswith(".onnx"):
+        if not cfg.freeze_bn:
+            raise TrainError(
+                f"init_from {cfg.init_from}: an ONNX export has its batch norms folded into "
+                "the convs; train it with freeze_bn (--freeze-bn)"
+            )
+        load_onnx_weights(model, Path(cfg.init_from))
+        warm = {**onnx_training_facts(Path(cfg.init_from)), "warm_tensors": len(model.state_dict())}
+    elif cfg.init_from is not None:
         init = torch.load(cfg.init_from, weights_only=False)
         warm_loaded = warm_start(model, init.get("model", {}))
         if not warm_loaded:
@@ -302,7 +326,7 @@ def train(
     t_start = time.monotonic()
     seconds0 = state["seconds"]
     bar = tqdm(total=total, initial=state["step"], unit="step", desc="train", disable=not progress)
-    model.train()
+    training_mode(model, cfg.freeze_bn)
     stopped_early = False
     while state["step"] < total:
         epoch, k = divmod(state["step"], steps_per_epoch)
