@@ -119,6 +119,22 @@ def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
     return h.hexdigest()
 
 
+def detector_sha256(config: RunConfig) -> str | None:
+    """Digest of the learned detector's model and card when the agent uses it (None else):
+    retrained weights under the same configuration must not resume an older run."""
+    if config.oracle or config.agent_factory is not None or config.agent.detector.kind != "learned":
+        return None
+    from objnav_mj.agent.learned_detector import card_path_for, packaged_model_path
+
+    given = config.agent.detector.model_path
+    model = Path(given) if given is not None else packaged_model_path()
+    h = hashlib.sha256()
+    for path in (model, card_path_for(model)):
+        if path.is_file():
+            h.update(path.name.encode() + b"\0" + sha256_file(path).encode())
+    return h.hexdigest()
+
+
 def config_document(
     config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
 ) -> dict[str, Any]:
@@ -129,6 +145,9 @@ def config_document(
     }
     if scenes_digest is not None:
         data["scenes_sha256"] = scenes_digest
+    detector = detector_sha256(config)
+    if detector is not None:
+        data["detector_sha256"] = detector
     return {
         "config": resolved_dict(config),
         "sensors": config.sim.agent_sensors(),
@@ -201,6 +220,14 @@ def check_compatible(
         raise RunDirError(
             f"{run_dir} was run on different scene files (scenes sha256 differs from "
             f"{path}); use another --out"
+        )
+    old_detector = doc.get("data", {}).get("detector_sha256")
+    new_detector = detector_sha256(config)
+    if old_detector != new_detector and (old_detector or new_detector):
+        why = "differs from" if old_detector else "is not recorded in"
+        raise RunDirError(
+            f"{run_dir} may hold results of another learned-detector model (detector sha256 "
+            f"{why} {path}); use another --out"
         )
     old_sw = doc.get("software", {})
     now = software_versions()

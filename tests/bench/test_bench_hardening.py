@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from objnav_mj.bench.config import build_run_config
@@ -444,3 +445,38 @@ def _cmdline(pid: int) -> bytes:
         return Path(f"/proc/{pid}/cmdline").read_bytes()
     except OSError:
         return b""
+
+
+def test_a_retrained_detector_does_not_resume_an_older_run(tmp_path, mini_split):
+    """The learned detector's weights are part of a run's identity: same configuration,
+    other model file -> refused, naming config.yaml; gt_noisy runs carry no digest."""
+    import shutil
+
+    from objnav_mj.agent.learned_detector import card_path_for, packaged_model_path
+
+    model = tmp_path / "m" / "detector.onnx"
+    model.parent.mkdir()
+    shutil.copy(packaged_model_path(), model)
+    shutil.copy(card_path_for(packaged_model_path()), card_path_for(model))
+    learned = _config(
+        mini_split, "agent.detector.kind=learned", f"agent.detector.model_path={model}"
+    )
+    out = tmp_path / "run"
+    prepare_run_dir(out, learned, mini_split.episodes)
+    release_run_dir(out)
+    assert "detector_sha256" in (out / CONFIG_FILE).read_text()
+    check_compatible(out, learned, mini_split.episodes)  # same weights: resumes
+    card = json.loads(card_path_for(model).read_text())
+    card_path_for(model).write_text(json.dumps({**card, "threshold": 0.6}))
+    with pytest.raises(RunDirError, match=r"another learned-detector model.*config\.yaml"):
+        check_compatible(out, learned, mini_split.episodes)
+    plain = tmp_path / "plain"
+    prepare_run_dir(plain, _config(mini_split), mini_split.episodes)
+    release_run_dir(plain)
+    assert "detector_sha256" not in (plain / CONFIG_FILE).read_text()
+    # a learned run made before digests were recorded cannot be told apart: refused too
+    doc = yaml.safe_load((out / CONFIG_FILE).read_text())
+    del doc["data"]["detector_sha256"]
+    (out / CONFIG_FILE).write_text(yaml.safe_dump(doc))
+    with pytest.raises(RunDirError, match="not recorded"):
+        check_compatible(out, learned, mini_split.episodes)
