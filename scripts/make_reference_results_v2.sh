@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Reference results on the frozen v2 `val` split (60 houses, 300 episodes) for the full agent
 # (offline `prior` scorer), the frontier and random baselines and the oracle, with the default
-# configuration (2-D GPS, gt_noisy detector unless the default changes).
+# configuration (2-D GPS, the learned RGB-D detector).
 #
 #   scripts/make_reference_results_v2.sh [agent ...]     # default: oracle frontier full random
-#   scripts/make_reference_results_v2.sh full_learned frontier_learned random_learned
+#   scripts/make_reference_results_v2.sh full_gt_noisy frontier_gt_noisy random_gt_noisy
 #
-# An agent name ending in _learned runs that agent with the learned RGB-D detector
-# (agent.detector=learned); each is compared with its gt_noisy twin in
-# results/val/detectors/<agent>/ (paired differences on the same episodes). full_storeys and
-# frontier_storeys run the storey-aware presets (configs/<name>.yaml: 3-D GPS, one map per
-# storey); they are compared with each other in results/val/storey_presets/, and full_storeys
-# with the default 2-D full in results/val/storey_ablation/.
+# An agent name ending in _gt_noisy runs that agent with the semantic sensor through its noise
+# model instead (agent.detector=gt_noisy, the perception ablation); each is compared with its
+# default twin in results/val/detectors/<agent>/ (paired differences on the same episodes).
+# full_storeys and frontier_storeys run the storey-aware presets (configs/<name>.yaml: 3-D GPS,
+# one map per storey); they are compared with each other in results/val/storey_presets/ (their
+# _gt_noisy twins in storey_presets_gt_noisy/), and full_storeys with the default 2-D full in
+# results/val/storey_ablation/.
 #
 # Runs go to runs/val-<agent>/ (resumable: rerun the script after a crash); each run's wall time
 # is printed; only config.yaml, episodes.jsonl and the report tables are copied into
@@ -24,12 +25,12 @@ agents=("$@")
 [ ${#agents[@]} -gt 0 ] || agents=(oracle frontier full random)
 for agent in "${agents[@]}"; do
   start=$(date +%s)
-  base="${agent%_learned}"
+  base="${agent%_gt_noisy}"
   extra=()
-  [ "${base}" = "${agent}" ] || extra=(agent.detector=learned)
-  if [ "${agent%_storeys}" != "${agent}" ]; then
-    base="${agent%_storeys}"
-    extra=(--config "configs/${agent}.yaml")
+  [ "${base}" = "${agent}" ] || extra=(agent.detector=gt_noisy)
+  if [ "${base%_storeys}" != "${base}" ]; then
+    extra+=(--config "configs/${base}.yaml")
+    base="${base%_storeys}"
   fi
   objnav-bench run --split val --agent "${base}" --workers 2 --no-progress \
     --out "runs/val-${agent}" "${extra[@]}" > /dev/null
@@ -49,10 +50,10 @@ python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
   --out "${dest}/storeys.md" > /dev/null
 python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz --by d0 \
   --out "${dest}/d0.md" > /dev/null
-for agent in full frontier random; do  # each agent's gt_noisy run minus its learned twin
-  [ -d "${dest}/${agent}_learned" ] || continue
-  objnav-bench compare "${dest}/${agent}" "${dest}/${agent}_learned" \
-    --title "v2 val (300 episodes): ${agent}, gt_noisy vs learned detector" \
+for agent in full frontier random; do  # each agent's gt_noisy run minus its (learned) default
+  [ -d "${dest}/${agent}_gt_noisy" ] && [ -d "${dest}/${agent}" ] || continue
+  objnav-bench compare "${dest}/${agent}_gt_noisy" "${dest}/${agent}" \
+    --title "v2 val (300 episodes): ${agent}, gt_noisy vs the learned detector (default)" \
     --out "${dest}/detectors/${agent}" > /dev/null
 done
 if [ -d "${dest}/full_storeys" ] && [ -d "${dest}/frontier_storeys" ]; then
@@ -65,5 +66,12 @@ if [ -d "${dest}/full_storeys" ] && [ -d "${dest}/frontier_storeys" ]; then
     --out "${dest}/storey_ablation" > /dev/null
   python scripts/breakdown.py "${dest}/full_storeys" "${dest}/frontier_storeys" \
     --episodes episodes/val.json.gz --out "${dest}/storey_presets/storeys.md" > /dev/null
+fi
+if [ -d "${dest}/full_storeys_gt_noisy" ] && [ -d "${dest}/frontier_storeys_gt_noisy" ]; then
+  objnav-bench compare "${dest}/full_storeys_gt_noisy" "${dest}/frontier_storeys_gt_noisy" \
+    --title "v2 val (300 episodes): storey-aware presets with gt_noisy, full vs frontier" \
+    --out "${dest}/storey_presets_gt_noisy" > /dev/null
+  python scripts/breakdown.py "${dest}/full_storeys_gt_noisy" "${dest}/frontier_storeys_gt_noisy" \
+    --episodes episodes/val.json.gz --out "${dest}/storey_presets_gt_noisy/storeys.md" > /dev/null
 fi
 echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"

@@ -21,6 +21,10 @@ Variant = Literal[tuple(AGENT_VARIANTS)]  # type: ignore[valid-type]  # objnav_m
 PromptLevel = Literal["none", "basic", "intermediate", "full"]
 Projection = Literal["fov_blend", "fov_forward", "four_sectors"]
 DetectorKind = Literal["learned", "gt_noisy", "gt"]  # objnav_mj/agent/detector.py:make_detector
+# The policy ignores detections under this confidence unless `confidence_threshold` is given.
+# learned: its regions' mean probability, tuned on train episodes (docs/agent.md, Detector);
+# the semantic detectors: their noise model's confidences.
+DEFAULT_CONFIDENCE: dict[str, float] = {"learned": 0.8, "gt_noisy": 0.4, "gt": 0.4}
 
 
 class AgentConfigError(ObjnavError, ValueError):
@@ -28,16 +32,17 @@ class AgentConfigError(ObjnavError, ValueError):
 
 
 class DetectorConfig(BaseModel):
-    """The default detector over the semantic sensor and its seeded noise model.
+    """The detector: `learned` (default; an ONNX net that sees only RGB-D), or the semantic
+    sensor through its seeded noise model (`gt_noisy`) or without it (`gt`), as ablations.
 
-    Miss probability of a true object at median depth d metres covering A pixels:
+    `gt_noisy` misses a true object at median depth d metres covering A pixels with
     p_miss = clip(miss_base + miss_per_metre * d + miss_small_area * A0 / (A0 + A), 0, miss_max)
     with A0 = `miss_area_ref_px`. See docs/agent.md, Detector.
     """
 
     model_config = ConfigDict(extra="forbid")
 
-    kind: DetectorKind = "gt_noisy"
+    kind: DetectorKind = "learned"
     model_path: str | None = Field(None, description="ONNX file of `learned`; None: packaged")
     noise: bool = True
     min_pixel_area: int = Field(60, ge=1)
@@ -61,13 +66,22 @@ class DetectorConfig(BaseModel):
     )
     false_positive_rate: float = Field(0.02, ge=0, le=1)
     false_positive_categories: list[str] = Field(default_factory=lambda: list(TARGET_CATEGORIES))
-    confidence_threshold: float = Field(0.4, ge=0, le=1)
+    confidence_threshold: float | None = Field(
+        None, ge=0, le=1, description="None: the kind's DEFAULT_CONFIDENCE (filled in)"
+    )
 
     @model_validator(mode="before")
     @classmethod
     def _from_kind(cls, raw: object) -> object:
         """`agent.detector=learned` (a bare kind) means the defaults with that kind."""
         return {"kind": raw} if isinstance(raw, str) else raw
+
+    @model_validator(mode="after")
+    def _kind_confidence(self) -> DetectorConfig:
+        """An unset confidence cut becomes the kind's, so resolved configs record the number."""
+        if self.confidence_threshold is None:
+            self.confidence_threshold = DEFAULT_CONFIDENCE[self.kind]
+        return self
 
 
 class AgentConfig(BaseModel):

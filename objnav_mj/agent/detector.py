@@ -1,7 +1,8 @@
-"""Object detector interface and the default detector over the semantic sensor.
+"""Object detector interface and the ablation detectors over the semantic sensor.
 
-`make_detector` builds the configured one: `learned` (objnav_mj/agent/learned_detector.py,
-RGB-D only), `gt_noisy` (below) or `gt` (the semantic sensor without noise).
+`make_detector` builds the configured one: `learned` (the default since it met the model
+card's acceptance: objnav_mj/agent/learned_detector.py, RGB-D only), `gt_noisy` (below) or `gt`
+(the semantic sensor without noise).
 
 The semantic sensor is perfect; the semantic detector makes it behave like a real one with a
 seeded noise model (docs/agent.md, Detector): misses that grow with distance and shrink with

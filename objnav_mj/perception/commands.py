@@ -216,6 +216,13 @@ def train_detector(
 @click.option("--frames-per-house", type=int, default=30, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--model", "model_path", type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "--min-confidence",
+    type=click.FloatRange(0.0, 1.0),
+    default=None,
+    help="score detections of at least this confidence (default: evaluate.EVAL_CONFIDENCE, "
+    "0.4; the agent keeps `learned` detections from agent.detector.confidence_threshold)",
+)
 @click.option("--out", type=click.Path(path_type=Path), default=None, help="write OUT.json/.md")
 def eval_detector(
     split: str,
@@ -223,6 +230,7 @@ def eval_detector(
     frames_per_house: int,
     seed: int,
     model_path: Path | None,
+    min_confidence: float | None,
     out: Path | None,
 ) -> None:
     """Per-category mask precision / recall / IoU and recall within 3 m on a split's houses."""
@@ -231,7 +239,8 @@ def eval_detector(
     try:
         if frames_per_house < 2:
             raise ValueError("--frames-per-house must be >= 2")
-        result = evaluate(split, tuple(kinds), frames_per_house, seed, model_path)
+        cut = {} if min_confidence is None else {"min_confidence": min_confidence}
+        result = evaluate(split, tuple(kinds), frames_per_house, seed, model_path, **cut)
     except (ObjnavError, ValueError) as exc:
         _fail(exc)
     if out is not None:

@@ -28,6 +28,9 @@ from objnav_mj.errors import ObjnavError
 from objnav_mj.types import TARGET_CATEGORIES, CameraIntrinsics, Observation
 
 NEAR_M = 3.0
+# detections kept for scoring: the semantic detectors' policy cut (DEFAULT_CONFIDENCE), under the
+# learned card's pixel threshold, so the learned detector is scored at its card's operating point
+EVAL_CONFIDENCE = 0.4
 COVER_FRACTION = 0.5
 
 
@@ -231,9 +234,11 @@ def evaluate(
     seed: int,
     model_path: Path | None = None,
     progress: bool = True,
+    min_confidence: float = EVAL_CONFIDENCE,
 ) -> dict:
-    """Figures of each detector kind on the same frames of a split's houses."""
-    det_cfg = DetectorConfig()
+    """Figures of each detector kind on the same frames of a split's houses, keeping
+    detections of at least `min_confidence`."""
+    det_cfg = DetectorConfig(confidence_threshold=min_confidence)
     detectors: dict[str, Detector] = {
         k: make_detector(
             det_cfg.model_copy(
@@ -258,6 +263,7 @@ def evaluate(
         "frames_per_house": frames_per_house,
         "seed": seed,
         "near_m": NEAR_M,
+        "min_confidence": min_confidence,
         "detectors": {k: t.summary() for k, t in tallies.items()},
     }
 

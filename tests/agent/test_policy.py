@@ -1,4 +1,7 @@
-"""The policy end to end in the synthetic two-room world (160x120 camera)."""
+"""The policy end to end in the synthetic two-room world (160x120 camera).
+
+The world's boxes come with a semantic image and look like nothing the learned detector was
+trained on, so the agent perceives them through `gt_noisy` (`SYNTHETIC`)."""
 
 from __future__ import annotations
 
@@ -15,6 +18,8 @@ from objnav_mj.agent.synthetic import room_world
 from objnav_mj.types import Action
 from objnav_mj.vlm.config import VLMConfig
 from objnav_mj.vlm.factory import make_backend
+
+SYNTHETIC = {"detector": "gt_noisy"}
 
 
 def _run(world, agent, goal: str, max_steps: int):
@@ -37,14 +42,14 @@ def _dist_to_box(world, box) -> float:
 
 def test_init_turn_is_a_full_circle(small_intr):
     world = room_world(small_intr, with_goal=False)
-    agent = make_agent(AgentConfig(variant="frontier"))
+    agent = make_agent(AgentConfig(**SYNTHETIC, variant="frontier"))
     actions, _ = _run(world, agent, "bed", 12)
     assert actions == [Action.TURN_LEFT] * 12
     assert [r.mode for r in agent.step_records] == ["init"] * 12
 
 
 def test_frontier_agent_finds_the_bed_and_stops_near_it(world):
-    cfg = AgentConfig(variant="frontier")
+    cfg = AgentConfig(**SYNTHETIC, variant="frontier")
     agent = make_agent(cfg)
     actions, _ = _run(world, agent, "bed", 300)
     assert actions[-1] == Action.STOP
@@ -60,7 +65,9 @@ def test_frontier_agent_finds_the_bed_and_stops_near_it(world):
 
 
 def test_full_agent_uses_the_vlm_value_map(world):
-    agent = make_agent(AgentConfig(variant="full"), make_backend(VLMConfig(backend="prior")))
+    agent = make_agent(
+        AgentConfig(**SYNTHETIC, variant="full"), make_backend(VLMConfig(backend="prior"))
+    )
     actions, _ = _run(world, agent, "bed", 300)
     recs = agent.step_records
     assert len(agent.exchanges) == len(recs)
@@ -94,7 +101,7 @@ def test_ablation_switches_reach_the_prompt(world):
 
 def test_random_walk_avoids_walls_and_moves(small_intr):
     world = room_world(small_intr, with_goal=False)
-    agent = make_agent(AgentConfig(variant="random"))
+    agent = make_agent(AgentConfig(**SYNTHETIC, variant="random"))
     actions, blocked = _run(world, agent, "bed", 150)
     forwards = sum(a == Action.MOVE_FORWARD for a in actions)
     assert forwards > 30
@@ -105,7 +112,7 @@ def test_random_walk_avoids_walls_and_moves(small_intr):
 
 def test_exploration_reaches_the_second_room(small_intr):
     world = room_world(small_intr, with_goal=False)
-    agent = make_agent(AgentConfig(variant="frontier"))
+    agent = make_agent(AgentConfig(**SYNTHETIC, variant="frontier"))
     _run(world, agent, "bed", 120)
     snap = agent.map_snapshot()
     rows, cols = np.nonzero(snap["explored"])
@@ -115,14 +122,18 @@ def test_exploration_reaches_the_second_room(small_intr):
 
 
 def test_same_seed_same_episode(world, small_intr):
-    a1, _ = _run(room_world(small_intr), make_agent(AgentConfig(variant="frontier")), "bed", 80)
-    a2, _ = _run(room_world(small_intr), make_agent(AgentConfig(variant="frontier")), "bed", 80)
+    a1, _ = _run(
+        room_world(small_intr), make_agent(AgentConfig(**SYNTHETIC, variant="frontier")), "bed", 80
+    )
+    a2, _ = _run(
+        room_world(small_intr), make_agent(AgentConfig(**SYNTHETIC, variant="frontier")), "bed", 80
+    )
     assert a1 == a2
 
 
 def test_full_needs_a_vlm():
     with pytest.raises(ValueError, match="full"):
-        make_agent(AgentConfig(variant="full"), None)
+        make_agent(AgentConfig(**SYNTHETIC, variant="full"), None)
 
 
 def test_agent_never_imports_the_simulator_side():

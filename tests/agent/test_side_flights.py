@@ -152,7 +152,10 @@ def _climbs_from_the_side(side_flights: bool) -> tuple[int, bool]:
     world.pos = np.array([5.0, 5.6])
     world.heading = 0.0
     world.__post_init__()
-    config = AgentConfig(variant="frontier", depth_stride=2, side_flights=side_flights)
+    # the synthetic world has a semantic image, not what the learned net was trained on
+    config = AgentConfig(
+        variant="frontier", detector="gt_noisy", depth_stride=2, side_flights=side_flights
+    )
     agent = make_agent(config)
     agent.reset("bed", intr, world.camera_height, seed=0)
     action = run_until_stop(agent, world, "bed", 300)

@@ -471,7 +471,7 @@ def test_a_retrained_detector_does_not_resume_an_older_run(tmp_path, mini_split)
     with pytest.raises(RunDirError, match=r"another learned-detector model.*config\.yaml"):
         check_compatible(out, learned, mini_split.episodes)
     plain = tmp_path / "plain"
-    prepare_run_dir(plain, _config(mini_split), mini_split.episodes)
+    prepare_run_dir(plain, _config(mini_split, "agent.detector=gt_noisy"), mini_split.episodes)
     release_run_dir(plain)
     assert "detector_sha256" not in (plain / CONFIG_FILE).read_text()
     # a learned run made before digests were recorded cannot be told apart: refused too

@@ -90,8 +90,9 @@ def test_needs_semantic_declaration():
 
     assert needs_semantic(object())  # undeclared: assumed to read it
     assert not needs_semantic(_RgbdDetector())
-    agent = make_agent(AgentConfig(variant="frontier"))
-    assert needs_semantic(agent)  # the default detector reads the semantic image
+    assert not needs_semantic(make_agent(AgentConfig(variant="frontier")))  # learned: RGB-D
+    agent = make_agent(AgentConfig(variant="frontier", detector="gt_noisy"))
+    assert needs_semantic(agent)  # the semantic detectors read the semantic image
     agent.detector = _RgbdDetector()
     assert not needs_semantic(agent)  # an RGB-D detector: the agent does not
     assert not needs_semantic(OracleAgent(env=None))

@@ -134,6 +134,27 @@ config:
     drop_max_m: 4.0
     drop_min_columns: 3
     drop_mark_m: 0.6
+    side_flights: true
+    side_flight_edge_gap_m: 0.3
+    side_flight_min_height_m: 0.12
+    side_flight_max_height_m: 3.5
+    side_flight_slope:
+    - 0.45
+    - 0.8
+    side_flight_max_residual_m: 0.07
+    side_flight_bin_m: 0.1
+    side_flight_outlier_m: 0.15
+    side_flight_min_inliers: 0.6
+    side_flight_min_length_m: 0.8
+    side_flight_max_width_m: 0.4
+    side_flight_min_cells: 12
+    side_flight_rail_height_m: 0.95
+    side_flight_max_extrapolation_m: 3.0
+    side_flight_floor_check_m: 0.5
+    side_flight_mark_from_m: 0.25
+    side_flight_mark_width_m: 0.5
+    side_flight_same_m: 0.5
+    side_flight_mark_max_m: 2.5
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
@@ -215,6 +236,7 @@ config:
     loop_max_new_cells: 2
     exhausted_steps: 20
     level_height_m: 1.5
+    on_floor_m: 0.25
 sensors:
   rgb:
   - 480
@@ -236,6 +258,7 @@ data:
   episodes_file: episodes/val.json.gz
   episodes_sha256: 9f78f6a3af47dfeedf458e316df8eac5c3b046a7e899cda393c957c61b0ed413
   scenes_sha256: fd2b187381a9d05e3baa5022e7433d682fe323f495d331cdc9609884c5f33287
+  detector_sha256: 3da12e02cc7a356ce0536262f237677e2a21f5c43cf9a7b7bfeb0fdd80a1abb8
 software:
   python: 3.11.7
   objnav-mj: 0.1.0
@@ -244,6 +267,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 62acf27029eefa603da07bb9a35221b7ecc2fa81
+  git_commit: 3599ad0b5a37ab7b5939b5d8477e4c854ca36bfb+dirty
   scene_generator: 1.1.0
-created_utc: '2026-12-21T16:35:19Z'
+created_utc: '2026-12-21T20:13:13Z'
