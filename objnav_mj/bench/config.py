@@ -333,8 +333,12 @@ def resolved_dict(config: RunConfig) -> dict[str, Any]:
 
 
 def identity_dict(config: RunConfig) -> dict[str, Any]:
-    """The part of the configuration that determines per-episode results."""
+    """The part of the configuration that determines per-episode results (the oracle reads
+    neither the agent's nor the VLM's settings: a change of their defaults keeps its runs)."""
     data = resolved_dict(config)
+    if config.oracle:
+        data.pop("agent", None)
+        data.pop("vlm", None)
     for key in EXECUTION_FIELDS:
         data.pop(key, None)
     for section, key in EXECUTION_SUBFIELDS:

@@ -65,3 +65,14 @@ def test_every_shipped_config_loads_and_differs_where_it_should():
     assert identity_dict(cfgs["prompt_full"]) == identity_dict(cfgs["full"])
     assert identity_dict(cfgs["prompt_none"]) == identity_dict(cfgs["no_cot"])
     assert cfgs["oracle"].oracle and cfgs["random"].agent.variant == "random"
+
+
+def test_oracle_identity_ignores_agent_and_vlm_settings():
+    """The oracle reads neither: a new default detector or VLM keeps its runs resumable."""
+    base = build_run_config(None, {}, ["oracle=true"])
+    other = build_run_config(None, {}, ["oracle=true", "agent.detector=gt_noisy", "vlm.seed=5"])
+    assert identity_dict(base) == identity_dict(other)
+    moved = build_run_config(None, {}, ["oracle=true", "sim.max_steps=100"])
+    assert identity_dict(moved) != identity_dict(base)
+    agent = build_run_config(None, {}, ["agent.detector=gt_noisy"])
+    assert identity_dict(agent) != identity_dict(build_run_config(None, {}, []))
