@@ -73,6 +73,20 @@ def pick_threshold(model: torch.nn.Module, data_dir: Path, cfg: TrainConfig) -> 
     }
 
 
+def write_graph(model: torch.nn.Module, width: int, height: int, out_path: Path) -> None:
+    """The ONNX graph the agent runs (`DeployedNet` of an eval-mode net) for width x height."""
+    dummy = (torch.zeros(1, height, width, 3, dtype=torch.uint8), torch.zeros(1, height, width))
+    torch.onnx.export(
+        DeployedNet(model.eval()),
+        dummy,
+        str(out_path),
+        input_names=["rgb", "depth"],
+        output_names=["label", "confidence"],
+        opset_version=OPSET,
+        dynamo=False,
+    )
+
+
 def export_onnx(checkpoint: Path, data_dir: Path, out_path: Path) -> dict:
     """Write out_path (.onnx) and its card (.json); returns the card."""
     model, ckpt = load_model(checkpoint)
@@ -82,16 +96,7 @@ def export_onnx(checkpoint: Path, data_dir: Path, out_path: Path) -> dict:
     spec = load_spec(data_dir)
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    dummy = (torch.zeros(1, height, width, 3, dtype=torch.uint8), torch.zeros(1, height, width))
-    torch.onnx.export(
-        DeployedNet(model),
-        dummy,
-        str(out_path),
-        input_names=["rgb", "depth"],
-        output_names=["label", "confidence"],
-        opset_version=OPSET,
-        dynamo=False,
-    )
+    write_graph(model, int(width), int(height), out_path)
     card = {
         "labels": list(ckpt["labels"]),
         "input_width": int(width),

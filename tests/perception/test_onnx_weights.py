@@ -10,7 +10,7 @@ import pytest
 torch = pytest.importorskip("torch")
 ort = pytest.importorskip("onnxruntime")
 
-from objnav_mj.perception.export import OPSET, DeployedNet  # noqa: E402
+from objnav_mj.perception.export import DeployedNet, write_graph  # noqa: E402
 from objnav_mj.perception.model import make_model  # noqa: E402
 from objnav_mj.perception.onnx_weights import (  # noqa: E402
     OnnxWeightsError,
@@ -37,16 +37,7 @@ def _randomised(arch: str, width: int, seed: int) -> torch.nn.Module:
 
 
 def _export(net: torch.nn.Module, path) -> None:
-    dummy = (torch.zeros(1, H, W, 3, dtype=torch.uint8), torch.zeros(1, H, W))
-    torch.onnx.export(
-        DeployedNet(net).eval(),
-        dummy,
-        str(path),
-        input_names=["rgb", "depth"],
-        output_names=["label", "confidence"],
-        opset_version=OPSET,
-        dynamo=False,
-    )
+    write_graph(net, W, H, path)
 
 
 def _inputs(seed: int) -> tuple[np.ndarray, np.ndarray]:
