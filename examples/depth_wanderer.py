@@ -25,7 +25,7 @@ class DepthWanderer:
     def reset(self, episode: EpisodeStart) -> None:
         self.goal = episode.objectgoal
         self.rng = np.random.default_rng(episode.seed)
-        self.detector = SemanticDetector(DetectorConfig())
+        self.detector = SemanticDetector(DetectorConfig(kind="gt_noisy"))  # its noise model
         self.turn = Action.TURN_LEFT
         self.last: tuple[Action, np.ndarray] | None = None  # previous action and GPS
         self.mode = "wander"

@@ -26,7 +26,7 @@ from objnav_mj.agent.learned_detector import (
     packaged_model_path,
     region_detections,
 )
-from objnav_mj.perception.evaluate import EvalError, Tally, eval_frames
+from objnav_mj.perception.evaluate import EVAL_CONFIDENCE, EvalError, Tally, eval_frames
 
 DEFAULT_THRESHOLDS = (0.4, 0.5, 0.6, 0.7)
 DEFAULT_MIN_REGIONS = (4, 8, 16, 32)
@@ -72,7 +72,7 @@ def tune_operating_point(
     houses = holdout_houses(card) if houses is None else list(houses)
     generator = int(card.get("data", {}).get("generator_version", 2))
     detector = LearnedDetector(model_path)
-    det_cfg = DetectorConfig()
+    det_cfg = DetectorConfig(confidence_threshold=EVAL_CONFIDENCE)  # as eval-detector scores
     grid = [(float(t), int(m)) for t in thresholds for m in min_regions]
     tallies = {point: Tally() for point in grid}
     with tempfile.TemporaryDirectory() as tmp:
