@@ -10,9 +10,9 @@
 # model instead (agent.detector=gt_noisy, the perception ablation); each is compared with its
 # default twin in results/val/detectors/<agent>/ (paired differences on the same episodes).
 # full_storeys and frontier_storeys run the storey-aware presets (configs/<name>.yaml: 3-D GPS,
-# one map per storey); they are compared with each other in results/val/storey_presets/ (their
-# _gt_noisy twins in storey_presets_gt_noisy/), and full_storeys with the default 2-D full in
-# results/val/storey_ablation/.
+# one map per storey); they are compared with each other in results/val/storey_presets/, and
+# full_storeys with the default 2-D full in results/val/storey_ablation/ (their _gt_noisy twins
+# in storey_presets_gt_noisy/ and storey_ablation_gt_noisy/).
 #
 # Runs go to runs/val-<agent>/ (resumable: rerun the script after a crash); each run's wall time
 # is printed; only config.yaml, episodes.jsonl and the report tables are copied into
@@ -73,5 +73,9 @@ if [ -d "${dest}/full_storeys_gt_noisy" ] && [ -d "${dest}/frontier_storeys_gt_n
     --out "${dest}/storey_presets_gt_noisy" > /dev/null
   python scripts/breakdown.py "${dest}/full_storeys_gt_noisy" "${dest}/frontier_storeys_gt_noisy" \
     --episodes episodes/val.json.gz --out "${dest}/storey_presets_gt_noisy/storeys.md" > /dev/null
+  [ -d "${dest}/full_gt_noisy" ] && objnav-bench compare "${dest}/full_storeys_gt_noisy" \
+    "${dest}/full_gt_noisy" \
+    --title "v2 val (300 episodes), gt_noisy: full with storeys (3-D GPS, per-storey maps) vs the 2-D full" \
+    --out "${dest}/storey_ablation_gt_noisy" > /dev/null
 fi
 echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"

@@ -72,7 +72,7 @@ def miss_probability(distance: float, pixel_area: float, cfg: DetectorConfig) ->
 
 
 class SemanticDetector:
-    """Default detector: instances of the semantic image, through the noise model."""
+    """`gt_noisy` (and `gt`): instances of the semantic image, through the noise model."""
 
     needs_semantic = True  # it reads obs.semantic every step
 

@@ -1,5 +1,6 @@
 """Stairs and storeys on synthetic geometry: steps are not obstacles, one map per storey,
-unexplored stairs are frontiers, the map image marks them."""
+unexplored stairs are frontiers, the map image marks them. Agents in the synthetic worlds
+perceive through `gt_noisy`: their boxes are nothing the learned detector was trained on."""
 
 from __future__ import annotations
 
@@ -114,7 +115,7 @@ def test_storey_index_snaps_near_floors_only():
 
 def test_the_agent_keeps_one_map_per_storey(small_intr):
     world = room_world(small_intr, with_goal=False)
-    agent = make_agent(AgentConfig(variant="frontier"))
+    agent = make_agent(AgentConfig(variant="frontier", detector="gt_noisy"))
     agent.reset("bed", small_intr, world.camera_height, seed=0)
 
     def act(z: float):
@@ -138,14 +139,14 @@ def test_the_agent_keeps_one_map_per_storey(small_intr):
 
 def test_without_3d_gps_the_agent_stays_on_one_map(small_intr):
     world = room_world(small_intr, with_goal=False)
-    agent = make_agent(AgentConfig(variant="frontier"))
+    agent = make_agent(AgentConfig(variant="frontier", detector="gt_noisy"))
     agent.reset("bed", small_intr, world.camera_height, seed=0)
     agent.act(world.observe("bed"))
     assert agent.step_records[-1].storey is None and agent.state.storey == 0
 
 
 def test_unexplored_stairs_are_a_frontier_until_the_next_storey_is_visited():
-    state = episode_state(AgentConfig(variant="frontier"))
+    state = episode_state(AgentConfig(variant="frontier", detector="gt_noisy"))
     # a closed, fully seen room: no ordinary frontier
     paint(state, -3.0, 3.0, -3.0, 3.0, "free")
     for box in (
@@ -162,7 +163,9 @@ def test_unexplored_stairs_are_a_frontier_until_the_next_storey_is_visited():
     assert state.navigator.waypoint[0] >= 2.3  # the far end of the flight: walking there climbs
     assert state.navigator.waypoint[0] <= 2.6
     # upstairs already explored: the stairs are no frontier any more
-    state2 = episode_state(AgentConfig(variant="frontier", patrol_when_explored=False))
+    state2 = episode_state(
+        AgentConfig(variant="frontier", detector="gt_noisy", patrol_when_explored=False)
+    )
     state2.map = state.map
     state2.visited_storeys.add(1)
     d = NearestFrontier(state2).act(np.zeros(2), 0.0, blocked=False)
@@ -197,7 +200,7 @@ def test_the_frontier_agent_climbs_to_the_goal_upstairs():
     world = two_storey_world(intr)
     world.pos = np.array([0.6, 7.3])  # facing the bottom of the flight
     world.__post_init__()
-    agent = make_agent(AgentConfig(variant="frontier", depth_stride=2))
+    agent = make_agent(AgentConfig(variant="frontier", detector="gt_noisy", depth_stride=2))
     agent.reset("bed", intr, world.camera_height, seed=0)
     action = run_until_stop(agent, world, "bed", 200)
     storeys = [r.storey for r in agent.step_records]
@@ -263,7 +266,7 @@ def test_wall_orientation():
 
 def _run(world: BoxWorld, steps: int) -> tuple[Action | None, object]:
     intr = world.intrinsics
-    agent = make_agent(AgentConfig(variant="frontier", depth_stride=2))
+    agent = make_agent(AgentConfig(variant="frontier", detector="gt_noisy", depth_stride=2))
     agent.reset("bed", intr, world.camera_height, seed=0)
     return run_until_stop(agent, world, "bed", steps), agent
 
@@ -301,7 +304,7 @@ def test_the_frontier_agent_climbs_a_flight_entered_at_an_angle():
 
 
 def test_the_flight_walk_starts_only_on_a_flight_towards_an_unvisited_storey():
-    state = episode_state(AgentConfig(variant="frontier"))
+    state = episode_state(AgentConfig(variant="frontier", detector="gt_noisy"))
     walk = FlightWalk(state)
     state.standing = 0.0
     assert walk.act(np.zeros(2), 0.0, blocked=False) is None  # on the floor
@@ -343,7 +346,7 @@ def test_a_drop_whose_far_side_is_a_wall_below_the_floor(intr):
 
 
 def test_a_blocked_step_on_a_flight_moves_the_line_away_from_that_side():
-    state = episode_state(AgentConfig(variant="frontier"))
+    state = episode_state(AgentConfig(variant="frontier", detector="gt_noisy"))
     walk = FlightWalk(state)
     state.standing = -0.35  # going down, storey -1 not visited
     walk.act(np.zeros(2), 0.0, blocked=False)

@@ -88,6 +88,7 @@ config:
     backup_steps: 3
     random_turn_prob: 0.1
     detector:
+      kind: gt_noisy  # added 2026-12-21: the only detector when this ran; the default is now learned
       noise: true
       min_pixel_area: 60
       stride: 2
