@@ -101,6 +101,11 @@ def packaged_model_path() -> Path:
     return Path(str(resources.files("objnav_mj.agent").joinpath("data", PACKAGED_MODEL)))
 
 
+def model_file(model_path: str | Path | None) -> Path:
+    """The ONNX file a `model_path` setting names: itself, or the packaged one for None."""
+    return Path(model_path) if model_path is not None else packaged_model_path()
+
+
 class LearnedDetector:
     """Detector protocol over an ONNX segmentation net; one onnxruntime thread by default."""
 
@@ -114,7 +119,7 @@ class LearnedDetector:
     ) -> None:
         import onnxruntime as ort
 
-        self.model_path = Path(model_path) if model_path is not None else packaged_model_path()
+        self.model_path = model_file(model_path)
         if not self.model_path.is_file():
             raise LearnedDetectorError(f"{self.model_path}: detector model not found")
         self.card = ModelCard.load(card_path_for(self.model_path))

@@ -124,10 +124,9 @@ def detector_sha256(config: RunConfig) -> str | None:
     retrained weights under the same configuration must not resume an older run."""
     if config.oracle or config.agent_factory is not None or config.agent.detector.kind != "learned":
         return None
-    from objnav_mj.agent.learned_detector import card_path_for, packaged_model_path
+    from objnav_mj.agent.learned_detector import card_path_for, model_file
 
-    given = config.agent.detector.model_path
-    model = Path(given) if given is not None else packaged_model_path()
+    model = model_file(config.agent.detector.model_path)
     h = hashlib.sha256()
     for path in (model, card_path_for(model)):
         if path.is_file():

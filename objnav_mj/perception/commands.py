@@ -221,7 +221,7 @@ def train_detector(
     type=click.FloatRange(0.0, 1.0),
     default=None,
     help="score detections of at least this confidence (default: evaluate.EVAL_CONFIDENCE, "
-    "0.4; the agent keeps `learned` detections from agent.detector.confidence_threshold)",
+    "the semantic detectors' 0.4; the agent keeps `learned` ones from its confidence_threshold)",
 )
 @click.option("--out", type=click.Path(path_type=Path), default=None, help="write OUT.json/.md")
 def eval_detector(

@@ -22,15 +22,15 @@ from pathlib import Path
 
 import numpy as np
 
-from objnav_mj.agent.config import DetectorConfig
+from objnav_mj.agent.config import DEFAULT_CONFIDENCE, DetectorConfig
 from objnav_mj.agent.detector import Detector, make_detector
 from objnav_mj.errors import ObjnavError
 from objnav_mj.types import TARGET_CATEGORIES, CameraIntrinsics, Observation
 
 NEAR_M = 3.0
-# detections kept for scoring: the semantic detectors' policy cut (DEFAULT_CONFIDENCE), under the
-# learned card's pixel threshold, so the learned detector is scored at its card's operating point
-EVAL_CONFIDENCE = 0.4
+# detections kept for scoring: the semantic detectors' policy cut, under the learned card's
+# pixel threshold, so the learned detector is scored at its card's operating point
+EVAL_CONFIDENCE = DEFAULT_CONFIDENCE["gt_noisy"]
 COVER_FRACTION = 0.5
 
 
