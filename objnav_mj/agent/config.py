@@ -31,6 +31,25 @@ class AgentConfigError(ObjnavError, ValueError):
     """An agent setting that cannot work (an unknown variant, a missing VLM backend)."""
 
 
+SEMANTIC_SENSOR_FIELDS = frozenset(
+    {
+        "noise",
+        "min_pixel_area",
+        "stride",
+        "miss_base",
+        "miss_per_metre",
+        "miss_small_area",
+        "miss_area_ref_px",
+        "miss_max",
+        "confusion_prob",
+        "confusion",
+        "false_positive_rate",
+        "false_positive_categories",
+    }
+)
+"""DetectorConfig fields only the `gt` / `gt_noisy` detectors read (learned ignores them)."""
+
+
 class DetectorConfig(BaseModel):
     """The detector: `learned` (default; an ONNX net that sees only RGB-D), or the semantic
     sensor through its seeded noise model (`gt_noisy`) or without it (`gt`), as ablations.
@@ -73,8 +92,21 @@ class DetectorConfig(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _from_kind(cls, raw: object) -> object:
-        """`agent.detector=learned` (a bare kind) means the defaults with that kind."""
-        return {"kind": raw} if isinstance(raw, str) else raw
+        """`agent.detector=learned` (a bare kind) means the defaults with that kind; settings
+        of the semantic-sensor detectors without a kind are refused: the default kind
+        (`learned`) would ignore them, silently (a config written before `kind` existed)."""
+        if isinstance(raw, str):
+            return {"kind": raw}
+        if isinstance(raw, dict) and "kind" not in raw:
+            sensor_only = sorted(set(raw) & SEMANTIC_SENSOR_FIELDS)
+            if sensor_only:
+                raise ValueError(
+                    f"sets {', '.join(sensor_only)} (settings of the semantic-sensor detectors) "
+                    "but no kind, and the default kind, learned, ignores them: name the kind "
+                    "(gt_noisy is what configs written before detector.kind existed ran with; "
+                    "gt, or learned to ignore them)"
+                )
+        return raw
 
     @model_validator(mode="after")
     def _kind_confidence(self) -> DetectorConfig:

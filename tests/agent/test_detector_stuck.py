@@ -19,7 +19,7 @@ def _obs(world, heading: float):
 def test_noise_off_reports_every_visible_instance(world):
     world.pos = np.array([5.5, 5.0])
     obs = _obs(world, 0.7)
-    det = SemanticDetector(DetectorConfig(noise=False))
+    det = SemanticDetector(DetectorConfig(kind="gt", noise=False))
     dets = det.detect(obs, np.random.default_rng(0))
     cats = {d.category for d in dets}
     assert "bed" in cats
@@ -42,6 +42,7 @@ def test_noise_is_seeded_and_has_confusions_and_false_positives(world):
     world.pos = np.array([5.5, 5.0])
     obs = _obs(world, 0.7)
     cfg = DetectorConfig(
+        kind="gt_noisy",
         miss_base=0.0,
         miss_per_metre=0.0,
         miss_small_area=0.0,
@@ -59,7 +60,9 @@ def test_noise_is_seeded_and_has_confusions_and_false_positives(world):
     assert "bed" not in cats and "sofa" in cats  # always confused
     assert "toilet" in cats  # the false positive
     # with a certain miss, nothing true survives
-    certain = SemanticDetector(DetectorConfig(miss_base=1.0, miss_max=1.0, false_positive_rate=0.0))
+    certain = SemanticDetector(
+        DetectorConfig(kind="gt_noisy", miss_base=1.0, miss_max=1.0, false_positive_rate=0.0)
+    )
     assert certain.detect(obs, np.random.default_rng(0)) == []
 
 

@@ -76,3 +76,29 @@ def test_oracle_identity_ignores_agent_and_vlm_settings():
     assert identity_dict(moved) != identity_dict(base)
     agent = build_run_config(None, {}, ["agent.detector=gt_noisy"])
     assert identity_dict(agent) != identity_dict(build_run_config(None, {}, []))
+
+
+def test_noise_model_settings_without_a_kind_are_refused_naming_them(tmp_path):
+    """A config written before detector.kind existed would silently run the learned detector."""
+    old = tmp_path / "old.yaml"
+    old.write_text("agent:\n  detector:\n    miss_base: 0.1\n    stride: 2\n")
+    with pytest.raises(ConfigError) as exc:
+        build_run_config(old, {}, [])
+    msg = str(exc.value)
+    assert str(old) in msg and "miss_base, stride" in msg and "kind" in msg
+    with pytest.raises(ConfigError, match="false_positive_rate"):
+        build_run_config(None, {}, ["agent.detector.false_positive_rate=0.1"])
+    named = build_run_config(
+        None, {}, ["agent.detector.kind=gt_noisy", "agent.detector.miss_base=0.3"]
+    )
+    assert (named.agent.detector.kind, named.agent.detector.miss_base) == ("gt_noisy", 0.3)
+    learned = build_run_config(None, {}, ["agent.detector.model_path=x.onnx"])  # learned's own
+    assert learned.agent.detector.kind == "learned"
+
+
+def test_semantic_sensor_fields_are_detector_fields_and_resolved_configs_load():
+    from objnav_mj.agent.config import SEMANTIC_SENSOR_FIELDS, DetectorConfig
+
+    assert SEMANTIC_SENSOR_FIELDS <= set(DetectorConfig.model_fields)
+    resolved = DetectorConfig().model_dump()  # what a run's config.yaml holds: kind included
+    assert DetectorConfig.model_validate(resolved) == DetectorConfig()
