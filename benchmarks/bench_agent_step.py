@@ -4,6 +4,8 @@ Rendering and the VLM call are excluded: the agent times itself (`StepRecord.com
 subtracts the VLM call). The goal is set to a category that is not in the house, so the agent
 explores (and, once everything is seen, patrols) for the whole episode and the map keeps
 growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all episodes.
+The figures are printed with the detector and, once more, without its share (`detector_ms`:
+with the default learned detector that is the network, which has its own budget).
 
     taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val_v1.json.gz \
         --scenes-root scenes -n 3
@@ -120,7 +122,14 @@ def main() -> None:
     )
     for key in ("map_ms", "detector_ms", "value_map_ms", "policy_planning_ms"):
         print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
-    for key, label in (("ms", "wall clock"), ("cpu", "process CPU time")):
+    for run in runs:  # the network's share apart: its own budget is issue 12's 20 ms a frame
+        for s in run:
+            s["without_detector_ms"] = s["ms"] - s.get("detector_ms", 0.0)
+    for key, label in (
+        ("ms", "wall clock"),
+        ("cpu", "process CPU time"),
+        ("without_detector_ms", "wall clock, without the detector"),
+    ):
         v = window(runs, 1, 10**6, key)
         print(
             f"per-step agent work ({label}): median {np.median(v):.2f} ms, "

@@ -50,7 +50,7 @@ python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz \
   --out "${dest}/storeys.md" > /dev/null
 python scripts/breakdown.py "${runs[@]}" --episodes episodes/val.json.gz --by d0 \
   --out "${dest}/d0.md" > /dev/null
-for agent in full frontier random; do  # each agent's gt_noisy run minus its (learned) default
+for agent in full frontier random full_storeys frontier_storeys; do  # gt_noisy run minus the learned default
   [ -d "${dest}/${agent}_gt_noisy" ] && [ -d "${dest}/${agent}" ] || continue
   objnav-bench compare "${dest}/${agent}_gt_noisy" "${dest}/${agent}" \
     --title "v2 val (300 episodes): ${agent}, gt_noisy vs the learned detector (default)" \
