@@ -56,26 +56,24 @@ for agent in full frontier random full_storeys frontier_storeys; do  # gt_noisy 
     --title "v2 val (300 episodes): ${agent}, gt_noisy vs the learned detector (default)" \
     --out "${dest}/detectors/${agent}" > /dev/null
 done
-if [ -d "${dest}/full_storeys" ] && [ -d "${dest}/frontier_storeys" ]; then
-  objnav-bench compare "${dest}/full_storeys" "${dest}/frontier_storeys" \
-    --title "v2 val (300 episodes): storey-aware presets (3-D GPS), full vs frontier" \
-    --out "${dest}/storey_presets" > /dev/null
-  # the storeys ablation: the same full agent without a 3-D GPS (one map for every floor)
-  [ -d "${dest}/full" ] && objnav-bench compare "${dest}/full_storeys" "${dest}/full" \
-    --title "v2 val (300 episodes): full with storeys (3-D GPS, per-storey maps) vs the default 2-D full" \
-    --out "${dest}/storey_ablation" > /dev/null
-  python scripts/breakdown.py "${dest}/full_storeys" "${dest}/frontier_storeys" \
-    --episodes episodes/val.json.gz --out "${dest}/storey_presets/storeys.md" > /dev/null
-fi
-if [ -d "${dest}/full_storeys_gt_noisy" ] && [ -d "${dest}/frontier_storeys_gt_noisy" ]; then
-  objnav-bench compare "${dest}/full_storeys_gt_noisy" "${dest}/frontier_storeys_gt_noisy" \
-    --title "v2 val (300 episodes): storey-aware presets with gt_noisy, full vs frontier" \
-    --out "${dest}/storey_presets_gt_noisy" > /dev/null
-  python scripts/breakdown.py "${dest}/full_storeys_gt_noisy" "${dest}/frontier_storeys_gt_noisy" \
-    --episodes episodes/val.json.gz --out "${dest}/storey_presets_gt_noisy/storeys.md" > /dev/null
-  [ -d "${dest}/full_gt_noisy" ] && objnav-bench compare "${dest}/full_storeys_gt_noisy" \
-    "${dest}/full_gt_noisy" \
-    --title "v2 val (300 episodes), gt_noisy: full with storeys (3-D GPS, per-storey maps) vs the 2-D full" \
-    --out "${dest}/storey_ablation_gt_noisy" > /dev/null
-fi
+# the storey presets compared with each other, and full_storeys with the same full agent
+# without a 3-D GPS (one map for every floor: the storeys ablation), per detector
+storey_tables() {  # suffix ("" or _gt_noisy), presets title, ablation title
+  local s="$1"
+  [ -d "${dest}/full_storeys$s" ] && [ -d "${dest}/frontier_storeys$s" ] || return 0
+  objnav-bench compare "${dest}/full_storeys$s" "${dest}/frontier_storeys$s" \
+    --title "$2" --out "${dest}/storey_presets$s" > /dev/null
+  if [ -d "${dest}/full$s" ]; then
+    objnav-bench compare "${dest}/full_storeys$s" "${dest}/full$s" \
+      --title "$3" --out "${dest}/storey_ablation$s" > /dev/null
+  fi
+  python scripts/breakdown.py "${dest}/full_storeys$s" "${dest}/frontier_storeys$s" \
+    --episodes episodes/val.json.gz --out "${dest}/storey_presets$s/storeys.md" > /dev/null
+}
+storey_tables "" \
+  "v2 val (300 episodes): storey-aware presets (3-D GPS), full vs frontier" \
+  "v2 val (300 episodes): full with storeys (3-D GPS, per-storey maps) vs the default 2-D full"
+storey_tables _gt_noisy \
+  "v2 val (300 episodes): storey-aware presets with gt_noisy, full vs frontier" \
+  "v2 val (300 episodes), gt_noisy: full with storeys (3-D GPS, per-storey maps) vs the 2-D full"
 echo "${dest}: written (summary.md, compare.csv, compare.tex, paired.*, storeys.md, d0.md, <agent>/report/)"
