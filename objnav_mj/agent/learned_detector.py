@@ -7,8 +7,8 @@ enough pixels becomes a `Detection` whose mask is upsampled to the camera size a
 confidence is the region's mean probability. The training side lives in
 `objnav_mj.perception`; `prepare_frame` and `network_input` are shared with it so that
 training and inference see identical inputs (the exported graph normalises with the same
-constants and ends in softmax + argmax, so the agent only resizes, thresholds and labels
-regions).
+constants and ends in the best class and its probability, so the agent only resizes,
+thresholds and labels regions).
 """
 
 from __future__ import annotations

@@ -29,8 +29,12 @@ OPSET = 17
 
 class DeployedNet(torch.nn.Module):
     """What the agent runs: raw (1,h,w,3) uint8 RGB + (1,h,w) metres -> per-pixel best class
-    (uint8) and its probability. Normalisation, softmax and argmax live in the graph (they
-    cost more than the network in numpy); the constants are `network_input`'s."""
+    (uint8) and its probability. Normalisation, the best class and its softmax probability
+    live in the graph (they cost more than the network in numpy); the constants are
+    `network_input`'s. The probability is computed as 1 / sum(exp(logits - best logit)),
+    which is the softmax of the best class without the full softmax: onnxruntime's Softmax
+    over the class axis of an NCHW tensor cost a third of the whole graph (2.8 of 9.2 ms a
+    frame on one core, `docs/detector.md`, Inference cost)."""
 
     def __init__(self, net: torch.nn.Module) -> None:
         super().__init__()
@@ -42,8 +46,9 @@ class DeployedNet(torch.nn.Module):
         """(label uint8 (1,h,w), probability float32 (1,h,w))."""
         x = (rgb.permute(0, 3, 1, 2).float() / 255.0 - self.mean) / self.std
         x = torch.cat([x, depth.unsqueeze(1) / DEPTH_SCALE_M], dim=1)
-        prob = torch.softmax(self.net(x), dim=1)
-        conf, label = prob.max(dim=1)
+        logits = self.net(x)
+        best, label = logits.max(dim=1)
+        conf = torch.reciprocal(torch.exp(logits - best.unsqueeze(1)).sum(dim=1))
         return label.to(torch.uint8), conf
 
 

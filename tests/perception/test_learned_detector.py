@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import onnx
 import pytest
 from pydantic import ValidationError
 
@@ -46,6 +47,10 @@ def test_packaged_model_is_small_and_loads():
     assert path.is_file() and path.stat().st_size <= 10 * 2**20
     det = LearnedDetector()
     assert det.card.labels[1:7] == TARGET_CATEGORIES
+    # the best class's probability without a full softmax over the classes, which cost a
+    # third of the graph's time (perception/export.py, DeployedNet)
+    ops = {node.op_type for node in onnx.load(str(path)).graph.node}
+    assert "Softmax" not in ops and {"ReduceMax", "ArgMax", "Exp", "ReduceSum"} <= ops
 
 
 def test_output_does_not_depend_on_the_semantic_image(mini_frames):

@@ -118,3 +118,26 @@ def test_training_on_from_an_export_keeps_its_start_and_statistics(tiny_dataset,
     card = export_onnx(tmp_path / "c" / "best.pt", tiny_dataset, tmp_path / "c.onnx")
     assert card["total_train_steps"] == card["train_steps"] + first["steps"]
     assert card["labels"] == list(load_spec(tiny_dataset).labels)
+
+
+def test_deployed_probability_is_the_softmax_of_the_best_class(tmp_path):
+    """The graph's 1 / sum(exp(logits - best)) is the best class's softmax probability, and its
+    label the arg max, in torch and in onnxruntime alike."""
+    net = _randomised("unet", 8, seed=3)
+    rgb, depth = _inputs(4)
+    deployed = DeployedNet(net)
+    with torch.no_grad():
+        x = (torch.from_numpy(rgb).permute(0, 3, 1, 2).float() / 255.0 - deployed.mean) / (
+            deployed.std
+        )
+        x = torch.cat([x, torch.from_numpy(depth).unsqueeze(1) / 5.0], dim=1)
+        want_conf, want_label = torch.softmax(net(x), dim=1).max(dim=1)
+        label, conf = deployed(torch.from_numpy(rgb), torch.from_numpy(depth))
+    assert np.abs(conf.numpy() - want_conf.numpy()).max() < 1e-6
+    assert np.array_equal(label.numpy(), want_label.numpy().astype(np.uint8))
+    path = tmp_path / "net.onnx"
+    _export(net, path)
+    sess = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+    ort_label, ort_conf = sess.run(None, {"rgb": rgb, "depth": depth})
+    assert np.abs(ort_conf - want_conf.numpy()).max() < 1e-5
+    assert (ort_label == want_label.numpy()).mean() > 0.999
