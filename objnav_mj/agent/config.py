@@ -264,6 +264,13 @@ class AgentConfig(BaseModel):
     storey_snap_m: float = Field(
         1.0, gt=0, description="elevation this close to another storey's floor switches maps"
     )
+    goal_other_storey_margin_m: float = Field(
+        0.5,
+        gt=0,
+        description="a target detection whose median point lies this far below the storey's "
+        "floor, or this close to its ceiling (storey_height_m), is on another storey (seen "
+        "down the stairwell or from the stairs) and is not a candidate; needs a 3-D GPS",
+    )
     stairs_from_depth: bool = Field(
         True, description="classify regular rises in depth as stairs (walkable, not obstacles)"
     )
@@ -378,10 +385,11 @@ class AgentConfig(BaseModel):
         0.6, gt=0, description="pure-pursuit look-ahead along the flight's axis"
     )
     stair_axis_snap_deg: float = Field(
-        30.0,
+        45.0,
         gt=0,
         le=45,
-        description="a wall direction this close to the heading is the flight's axis",
+        description="a wall direction this close to the heading is the flight's axis (45: "
+        "always the nearest; below it, a run of stair or unknown cells picks one)",
     )
     stair_walls_radius_m: float = Field(
         5.0,

@@ -60,6 +60,28 @@ def object_points(
     return pts, False
 
 
+def median_height(
+    mask: np.ndarray, depth: np.ndarray, intr: CameraIntrinsics, eye_height: float, stride: int
+) -> float | None:
+    """Median height (m above the current storey's floor) of a mask's strided pixels with
+    depth, for a camera `eye_height` above that floor; None when no pixel has depth."""
+    _, _, up, valid = camera_points(depth, intr, stride)
+    m = mask[stride // 2 :: stride, stride // 2 :: stride] & valid
+    if not m.any():
+        return None
+    return float(np.median(up[m])) + eye_height
+
+
+def on_other_storey(height: float | None, config: AgentConfig) -> bool:
+    """Whether an object this high above the storey's floor stands on another storey: below
+    the floor (seen down a stairwell, or from the stairs above it) or up at the ceiling (the
+    floor above, seen from the stairs)."""
+    if height is None:
+        return False
+    margin = config.goal_other_storey_margin_m
+    return height < -margin or height > config.storey_height_m - margin
+
+
 def min_distance(a: np.ndarray, b: np.ndarray) -> float:
     """Smallest distance between two point sets (N, 2) and (M, 2)."""
     return float(cKDTree(b).query(a, k=1)[0].min())
@@ -96,10 +118,14 @@ class GoalMemory:
         step: int,
         approaching: bool,
         vlm_found: bool | None,
+        eye_height: float | None = None,
     ) -> bool:
         """Match this frame's detections against the candidate; True when a new lead was
         opened (the explorer should re-plan). While `approaching`, only the candidate itself
-        is matched (another instance is ignored)."""
+        is matched (another instance is ignored). `eye_height`: the camera's height above the
+        current storey's floor when storeys are known (a 3-D GPS); a target seen on another
+        storey is then skipped: its points would land on this storey's map, where the agent
+        would walk to them and stop on the stairs, a storey away."""
         cfg = self.config
         thr = cfg.detector.confidence_threshold
         best = None
@@ -108,6 +134,10 @@ class GoalMemory:
             (d for d in dets if d.category == self.target and d.confidence >= thr),
             key=lambda d: -d.pixel_area,
         ):
+            if eye_height is not None and on_other_storey(
+                median_height(d.detection.mask, depth, intr, eye_height, cfg.depth_stride), cfg
+            ):
+                continue
             pts, near = object_points(d.detection.mask, depth, intr, gps, heading, cfg)
             if len(pts) == 0:
                 continue

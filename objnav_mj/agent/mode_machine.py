@@ -3,9 +3,14 @@
     init --(turned 360 deg)--> explore --(candidate confirmed)--> goal --(gave up)--> explore
     explore --(stuck rule fired)--> backup --(queue empty)--> explore
     init --(candidate confirmed)--> goal
+    goal --(about to STOP on a flight of stairs)--> explore
 
 Goal mode is checked first every step (a confirmation can end the init turn early); explore
 mode delegates to the variant's `ExplorationStrategy`. Every step yields one `Decision`.
+With storeys known (a 3-D GPS), goal mode is neither entered nor allowed to STOP while the
+feet are off the storey's floor (`stair_commit_m`): an ObjectNav goal is reached standing on a
+floor, and what the detector finds on the stairs (the treads, the balustrade, an object a
+storey away) made agents stop there; the flight walk takes them to the next floor instead.
 """
 
 from __future__ import annotations
@@ -46,15 +51,16 @@ class ModeMachine:
     def decide(self, gps: np.ndarray, heading: float, blocked: bool) -> Decision:
         """This step's decision (the mode transitions happen on the way)."""
         st = self.state
-        if self.mode != Mode.GOAL and st.memory.triggered(self.needs_vlm):
+        on_flight = abs(st.standing) > st.config.stair_commit_m  # 0 without a 3-D GPS
+        if self.mode != Mode.GOAL and not on_flight and st.memory.triggered(self.needs_vlm):
             self.mode = Mode.GOAL
             st.memory.lead_xy = None
             self.approach.start()
         if self.mode == Mode.GOAL:
             decision = self.approach.act(gps, heading)
-            if decision is not None:
+            if decision is not None and not (on_flight and decision.action == Action.STOP):
                 return decision
-            self.mode = Mode.EXPLORE  # gave up on the candidate
+            self.mode = Mode.EXPLORE  # gave up on the candidate, or walked onto a flight
         if self.mode == Mode.INIT:
             if self.init_left > 0:
                 self.init_left -= 1

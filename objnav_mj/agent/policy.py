@@ -149,8 +149,17 @@ class Agent:
             st.values.update(patch, parsed.scores, self.intrinsics.hfov, st.map.explored)
         t_val = time.perf_counter()
         approaching = self.machine.mode == Mode.GOAL
+        eye_height = None if z is None else self.camera_height + standing
         if st.memory.observe(
-            dets, obs.depth, self.intrinsics, gps, heading, st.step, approaching, vlm_found
+            dets,
+            obs.depth,
+            self.intrinsics,
+            gps,
+            heading,
+            st.step,
+            approaching,
+            vlm_found,
+            eye_height,
         ):
             st.navigator.force_replan = True  # a new lead: plan towards it
         decision = self.machine.decide(gps, heading, blocked)

@@ -7,7 +7,7 @@ import pytest
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.detector import describe
-from objnav_mj.agent.goal_memory import GoalMemory, object_points
+from objnav_mj.agent.goal_memory import GoalMemory, median_height, object_points, on_other_storey
 from objnav_mj.types import Detection
 
 ORIGIN = np.zeros(2)
@@ -149,3 +149,36 @@ def test_lead_expiry_and_drop():
     assert mem.lead_expired(10)
     mem.drop_lead(blacklist=True)
     assert mem.lead_xy is None and mem.is_blacklisted((3.0, 1.2))
+
+
+def test_median_height_is_the_masks_height_above_the_floor(small_intr):
+    depth = _frame(small_intr, 2.0)
+    bed = _det(depth, "bed", slice(70, 90))  # rows 40-80: centred on the optical axis
+    cfg = AgentConfig()
+    h = median_height(bed.detection.mask, depth, small_intr, 0.88, cfg.depth_stride)
+    assert h == pytest.approx(0.88, abs=0.05)
+    low = np.zeros(depth.shape, bool)
+    low[100:120, 70:90] = True  # the bottom rows look down: lower than the camera
+    h_low = median_height(low, depth, small_intr, 0.88, cfg.depth_stride)
+    assert h_low is not None and h_low < 0.0
+    assert median_height(low, np.zeros_like(depth), small_intr, 0.88, cfg.depth_stride) is None
+
+
+@pytest.mark.parametrize(
+    ("eye_height", "taken"),
+    [(None, True), (0.88, True), (-2.2, False), (2.9, False)],
+    ids=["2-D GPS", "this storey", "below the floor", "at the ceiling"],
+)
+def test_a_target_seen_on_another_storey_is_no_candidate(small_intr, eye_height, taken):
+    """With storeys known, a bed whose points lie a storey down (seen down the stairwell) or
+    up (the floor above, seen from the stairs) does not become the candidate."""
+    cfg = AgentConfig()
+    mem = GoalMemory(cfg, "bed")
+    depth = _frame(small_intr)
+    bed = _det(depth, "bed", slice(70, 90))
+    lead = mem.observe([bed], depth, small_intr, ORIGIN, 0.0, 5, False, None, eye_height)
+    assert lead is taken
+    assert (mem.points is not None) is taken and mem.in_view is taken
+    assert on_other_storey(None, cfg) is False
+    assert on_other_storey(-cfg.goal_other_storey_margin_m - 0.01, cfg) is True
+    assert on_other_storey(cfg.storey_height_m - cfg.goal_other_storey_margin_m + 0.01, cfg)

@@ -107,3 +107,32 @@ def test_the_init_turn_is_not_a_turn_loop():
     turns = math.ceil(360 / cfg.turn_angle_deg)
     ds = [_step(state, machine) for _ in range(turns + 2)]
     assert all(d.stuck is None for d in ds)
+
+
+def _confirmed_candidate(state, x: float) -> None:
+    mem = state.memory
+    mem.points = np.stack([np.full(10, x), np.linspace(-0.3, 0.3, 10)], axis=1)
+    mem.refresh_xy(ORIGIN)
+    mem.confirm = mem.streak = mem.votes_for = 3
+    mem.in_view = True
+
+
+@pytest.mark.parametrize("standing", [0.5, -0.5])
+def test_no_goal_mode_and_no_stop_on_a_flight_of_stairs(standing):
+    """Off the storey's floor (3-D GPS: on stairs), a candidate does not start goal mode, and
+    a STOP in goal mode becomes exploration; back on a floor both work again."""
+    cfg = AgentConfig(variant="frontier")
+    state, machine = _machine(cfg)
+    machine.init_left = 0
+    _confirmed_candidate(state, 3.0)
+    state.standing = standing
+    d = _step(state, machine)
+    assert d.mode != Mode.GOAL and machine.mode == Mode.EXPLORE
+    state.standing = 0.0
+    assert _step(state, machine).mode == Mode.GOAL
+    _confirmed_candidate(state, 0.5)  # within the stop radius and in view: STOP on a floor
+    assert _step(state, machine).action == Action.STOP
+    state.standing = standing
+    d = _step(state, machine)
+    assert d.action != Action.STOP and d.mode == Mode.EXPLORE
+    assert state.memory.points is not None  # not given up: it may be met again on a floor
