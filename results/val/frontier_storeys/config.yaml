@@ -122,6 +122,7 @@ config:
     storey_awareness: true
     storey_height_m: 3.0
     storey_snap_m: 1.0
+    goal_other_storey_margin_m: 0.5
     stairs_from_depth: true
     stair_max_rise_m: 0.2
     stair_min_rise_m: 0.08
@@ -158,7 +159,7 @@ config:
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
-    stair_axis_snap_deg: 30.0
+    stair_axis_snap_deg: 45.0
     stair_walls_radius_m: 5.0
     stair_line_shift_m: 0.1
     stair_commit_max_steps: 80
@@ -258,7 +259,7 @@ data:
   episodes_file: episodes/val.json.gz
   episodes_sha256: 9f78f6a3af47dfeedf458e316df8eac5c3b046a7e899cda393c957c61b0ed413
   scenes_sha256: fd2b187381a9d05e3baa5022e7433d682fe323f495d331cdc9609884c5f33287
-  detector_sha256: 3da12e02cc7a356ce0536262f237677e2a21f5c43cf9a7b7bfeb0fdd80a1abb8
+  detector_sha256: 8c5ad5e51be8258e2d2c3f4915afa5850cb2ff5b3094f7660308d8f90de77915
 software:
   python: 3.11.7
   objnav-mj: 0.1.0
@@ -267,6 +268,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: b0274bc76e285fc82cc9316535ac08a9bba11722
+  git_commit: 2668117e30a93a1cd353be0319205549f9801ef2
   scene_generator: 1.1.0
-created_utc: '2026-12-21T23:20:45Z'
+created_utc: '2026-12-23T16:41:34Z'
