@@ -266,7 +266,7 @@ class FlightWalk:
         """The next step along the flight, or None when not walking one."""
         st = self.state
         cfg = st.config
-        on_flight = abs(st.standing) > cfg.stair_commit_m
+        on_flight = st.on_flight
         if self.axis is None:
             if not on_flight or st.step < self.cooldown_until:
                 return None

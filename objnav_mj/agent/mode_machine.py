@@ -51,7 +51,7 @@ class ModeMachine:
     def decide(self, gps: np.ndarray, heading: float, blocked: bool) -> Decision:
         """This step's decision (the mode transitions happen on the way)."""
         st = self.state
-        on_flight = abs(st.standing) > st.config.stair_commit_m  # 0 without a 3-D GPS
+        on_flight = st.on_flight
         if self.mode != Mode.GOAL and not on_flight and st.memory.triggered(self.needs_vlm):
             self.mode = Mode.GOAL
             st.memory.lead_xy = None

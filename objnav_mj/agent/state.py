@@ -36,3 +36,9 @@ class EpisodeState:
     storey: int = 0  # relative to the start storey (objnav_mj.agent.storeys)
     visited_storeys: set[int] = field(default_factory=lambda: {0})
     standing: float = 0.0  # feet above the current storey's floor (a tread's height on stairs)
+
+    @property
+    def on_flight(self) -> bool:
+        """Whether the feet are off the storey's floor by more than `stair_commit_m` (on a
+        flight of stairs; never without a 3-D GPS, where `standing` stays 0)."""
+        return abs(self.standing) > self.config.stair_commit_m

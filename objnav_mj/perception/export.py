@@ -34,7 +34,7 @@ class DeployedNet(torch.nn.Module):
     `network_input`'s. The probability is computed as 1 / sum(exp(logits - best logit)),
     which is the softmax of the best class without the full softmax: onnxruntime's Softmax
     over the class axis of an NCHW tensor cost a third of the whole graph (2.8 of 9.2 ms a
-    frame on one core, `docs/detector.md`, Inference cost)."""
+    frame on one core; docs/detector.md, Speed)."""
 
     def __init__(self, net: torch.nn.Module) -> None:
         super().__init__()

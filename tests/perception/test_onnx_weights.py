@@ -10,6 +10,7 @@ import pytest
 torch = pytest.importorskip("torch")
 ort = pytest.importorskip("onnxruntime")
 
+from objnav_mj.agent.learned_detector import network_input  # noqa: E402
 from objnav_mj.perception.export import DeployedNet, write_graph  # noqa: E402
 from objnav_mj.perception.model import make_model  # noqa: E402
 from objnav_mj.perception.onnx_weights import (  # noqa: E402
@@ -125,14 +126,10 @@ def test_deployed_probability_is_the_softmax_of_the_best_class(tmp_path):
     label the arg max, in torch and in onnxruntime alike."""
     net = _randomised("unet", 8, seed=3)
     rgb, depth = _inputs(4)
-    deployed = DeployedNet(net)
     with torch.no_grad():
-        x = (torch.from_numpy(rgb).permute(0, 3, 1, 2).float() / 255.0 - deployed.mean) / (
-            deployed.std
-        )
-        x = torch.cat([x, torch.from_numpy(depth).unsqueeze(1) / 5.0], dim=1)
+        x = torch.from_numpy(network_input(rgb, depth))  # the agent's own normalisation
         want_conf, want_label = torch.softmax(net(x), dim=1).max(dim=1)
-        label, conf = deployed(torch.from_numpy(rgb), torch.from_numpy(depth))
+        label, conf = DeployedNet(net)(torch.from_numpy(rgb), torch.from_numpy(depth))
     assert np.abs(conf.numpy() - want_conf.numpy()).max() < 1e-6
     assert np.array_equal(label.numpy(), want_label.numpy().astype(np.uint8))
     path = tmp_path / "net.onnx"
