@@ -214,6 +214,12 @@ class AgentConfig(BaseModel):
     goal_near_surface_quantile: float = Field(
         0.05, ge=0, le=1, description="quantile of point distances taken as the near surface"
     )
+    object_depth_gap_m: float = Field(
+        0.5,
+        ge=0,
+        description="a mask's points split where their distances jump by more than this; the "
+        "biggest part is the object (a nearer blob merged into the mask is not); 0 keeps all",
+    )
     same_object_m: float = Field(
         0.75, gt=0, description="a detection whose points come this close is the same object"
     )

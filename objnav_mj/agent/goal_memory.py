@@ -54,10 +54,24 @@ def object_points(
         x, y = to_agent_frame(np.array([d]), np.array([d * lat]), gps, heading)
         return np.stack([x, y], axis=1), True
     x, y = to_agent_frame(fwd[m], left[m], gps, heading)
-    pts = np.stack([x, y], axis=1)
+    pts = np.stack([x, y], axis=1)[largest_depth_part(np.hypot(fwd[m], left[m]), config)]
     if len(pts) > config.object_max_points:
         pts = pts[:: int(math.ceil(len(pts) / config.object_max_points))]
     return pts, False
+
+
+def largest_depth_part(distance: np.ndarray, config: AgentConfig) -> np.ndarray:
+    """Indices of the biggest group of points whose sorted distances have no jump wider than
+    `object_depth_gap_m`: an object's visible surface is continuous in depth, so a group apart
+    from it (a door frame or a chair the detector merged into a bed's mask, a metre nearer) is
+    something else. Its near end would otherwise be taken for the object's near surface, and
+    the agent would stop a metre short. All points when the gap is 0."""
+    gap = config.object_depth_gap_m
+    if gap <= 0 or distance.size < 2:
+        return np.arange(distance.size)
+    order = np.argsort(distance, kind="stable")
+    parts = np.split(order, np.flatnonzero(np.diff(distance[order]) > gap) + 1)
+    return np.sort(max(parts, key=len))
 
 
 def median_height(

@@ -7,7 +7,13 @@ import pytest
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.detector import describe
-from objnav_mj.agent.goal_memory import GoalMemory, median_height, object_points, on_other_storey
+from objnav_mj.agent.goal_memory import (
+    GoalMemory,
+    largest_depth_part,
+    median_height,
+    object_points,
+    on_other_storey,
+)
 from objnav_mj.types import Detection
 
 ORIGIN = np.zeros(2)
@@ -34,6 +40,28 @@ def test_object_points_back_project_the_mask(small_intr):
     assert not near and len(pts) > 10
     assert np.allclose(pts[:, 0], 2.0, atol=1e-5)  # planar depth = forward distance
     assert np.abs(pts[:, 1]).max() < 0.3  # a central mask: near the optical axis
+
+
+def test_a_nearer_blob_merged_into_the_mask_is_not_the_object(small_intr):
+    # a bed 3 m away, and a small patch of the mask on something 1 m away (a door frame the
+    # detector labelled bed too): the patch's near end must not become the bed's near surface
+    depth = _frame(small_intr, 3.0)
+    depth[40:80, 70:74] = 1.0
+    det = _det(depth, "bed", slice(70, 90))
+    pts, _ = object_points(det.detection.mask, depth, small_intr, ORIGIN, 0.0, AgentConfig())
+    assert len(pts) > 10 and np.allclose(pts[:, 0], 3.0, atol=1e-5)
+    every = AgentConfig(object_depth_gap_m=0.0)
+    pts, _ = object_points(det.detection.mask, depth, small_intr, ORIGIN, 0.0, every)
+    assert pts[:, 0].min() == pytest.approx(1.0, abs=1e-5)
+
+
+def test_a_continuous_surface_stays_whole_and_the_biggest_part_wins():
+    cfg = AgentConfig(object_depth_gap_m=0.5)
+    slope = np.linspace(1.0, 4.0, 200)  # a long bed seen end-on: depths without a jump
+    assert np.array_equal(largest_depth_part(slope, cfg), np.arange(200))
+    parts = np.array([3.0, 0.8, 3.2, 0.9, 3.1, 5.0])  # a near pair, the object, a far point
+    assert largest_depth_part(parts, cfg).tolist() == [0, 2, 4]  # in the input's order
+    assert largest_depth_part(np.array([2.0]), cfg).tolist() == [0]
 
 
 def test_a_mask_nearer_than_min_depth_is_one_near_point(small_intr):
