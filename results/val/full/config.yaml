@@ -100,6 +100,7 @@ config:
     goal_face_tolerance_deg: 25.0
     goal_forget_after_missed: 3
     goal_near_surface_quantile: 0.05
+    object_depth_gap_m: 0.5
     same_object_m: 0.75
     goal_blacklist_radius_m: 1.0
     contradiction_match_m: 0.12
@@ -159,7 +160,7 @@ config:
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
-    stair_axis_snap_deg: 30.0
+    stair_axis_snap_deg: 45.0
     stair_walls_radius_m: 5.0
     stair_line_shift_m: 0.1
     stair_commit_max_steps: 80
@@ -268,6 +269,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 5de704045463742342979264b656e82c3a0b3c22+dirty
+  git_commit: b97bcf16ac6016b6124e038d7b2359b56c4318df
   scene_generator: 1.1.0
-created_utc: '2026-12-23T15:55:01Z'
+created_utc: '2026-12-23T18:22:58Z'

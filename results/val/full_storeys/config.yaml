@@ -100,6 +100,7 @@ config:
     goal_face_tolerance_deg: 25.0
     goal_forget_after_missed: 3
     goal_near_surface_quantile: 0.05
+    object_depth_gap_m: 0.5
     same_object_m: 0.75
     goal_blacklist_radius_m: 1.0
     contradiction_match_m: 0.12
@@ -268,6 +269,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: af30032ad37c8887ea96b5ce782c02927455305d
+  git_commit: acdbfb4a8f264dd829003aa4532c806be4eb405b
   scene_generator: 1.1.0
-created_utc: '2026-12-23T16:17:02Z'
+created_utc: '2026-12-23T19:08:27Z'
