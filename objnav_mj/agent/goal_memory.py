@@ -31,9 +31,10 @@ def object_points(
     heading: float,
     config: AgentConfig,
 ) -> tuple[np.ndarray, bool]:
-    """Agent-frame xy (N, 2) of a mask's pixels with depth, and whether the object is nearer
-    than min_depth (no valid depth but covering `near_object_min_mask_fraction` of the image:
-    one point `near_object_distance_m` along the mask's central ray)."""
+    """Agent-frame xy (N, 2) of a mask's pixels with depth (their largest depth-continuous part:
+    `largest_depth_part`), and whether the object is nearer than min_depth (no valid depth but
+    covering `near_object_min_mask_fraction` of the image: one point `near_object_distance_m`
+    along the mask's central ray)."""
     s = config.depth_stride
     fwd, left, _, valid = camera_points(depth, intr, s)
     sub = mask[s // 2 :: s, s // 2 :: s]
@@ -63,8 +64,8 @@ def object_points(
 def largest_depth_part(distance: np.ndarray, config: AgentConfig) -> np.ndarray:
     """Indices of the biggest group of points whose sorted distances have no jump wider than
     `object_depth_gap_m`: an object's visible surface is continuous in depth, so a group apart
-    from it (a door frame or a chair the detector merged into a bed's mask, a metre nearer) is
-    something else. Its near end would otherwise be taken for the object's near surface, and
+    from it (a wall or door frame a learned mask spilled onto, a metre nearer) is something
+    else. Its near end would otherwise be taken for the object's near surface, and
     the agent would stop a metre short. All points when the gap is 0."""
     gap = config.object_depth_gap_m
     if gap <= 0 or distance.size < 2:
