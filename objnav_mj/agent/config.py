@@ -310,6 +310,14 @@ class AgentConfig(BaseModel):
     drop_mark_m: float = Field(
         0.6, gt=0, description="depth of the strip past a drop edge marked as stairs down"
     )
+    floor_holes: bool = Field(
+        True,
+        description="points far below the floor mark stairs down where their rays crossed the "
+        "floor's height (a stairwell too close for its edge to be in view; `floor_holes`)",
+    )
+    hole_min_depth_m: float = Field(
+        0.1, gt=0, description="a point this far below the agent's floor proves a hole"
+    )
     side_flights: bool = Field(
         True,
         description="find flights seen from the side by their balustrade's climbing top edge "

@@ -16,7 +16,7 @@ import numpy as np
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.geometry import GridFrame, camera_points, pixel_rays, to_agent_frame
 from objnav_mj.agent.side_flights import top_edges
-from objnav_mj.agent.stairs import classify_steps, floor_drops
+from objnav_mj.agent.stairs import classify_steps, floor_drops, floor_holes
 from objnav_mj.types import CameraIntrinsics
 
 
@@ -105,8 +105,15 @@ class ObstacleMap:
         if drops and cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
             edges = floor_drops(horizontal, height - standing, valid, cfg)
             if np.isfinite(edges).any():
-                self._mark_drops(edges, left_slope, gps, heading)
-            else:
+                self._mark_drops(edges, left_slope, gps, heading, cfg.drop_mark_m)
+            if cfg.floor_holes:
+                # a crossing can lie anywhere over the hole, up to its far side: only its own
+                # cell is stairs down (a strip past it could cover the stairwell's far rail)
+                holes = floor_holes(horizontal, height - standing, valid, camera_height, cfg)
+                if np.isfinite(holes).any():
+                    self._mark_drops(holes, left_slope, gps, heading, 0.0)
+                    edges = np.fmin(edges, holes)
+            if not np.isfinite(edges).any():
                 edges = None
         if drops and cfg.side_flights and abs(standing) <= cfg.drop_floor_tol_m:
             self._mark_top_edges(fwd, left, horizontal, valid, height, gps, heading)
@@ -183,13 +190,19 @@ class ObstacleMap:
         np.fmax.at(self.edge_top, (rows[keep], cols[keep]), height[edge][keep].astype(np.float32))
 
     def _mark_drops(
-        self, drops: np.ndarray, left_slope: np.ndarray, gps: np.ndarray, heading: float
+        self,
+        drops: np.ndarray,
+        left_slope: np.ndarray,
+        gps: np.ndarray,
+        heading: float,
+        depth_m: float,
     ) -> None:
-        """A strip `drop_mark_m` deep past each column's drop edge: stairs down."""
+        """A strip `depth_m` deep past each column's drop edge (0: its cell only): stairs
+        down."""
         cfg = self.config
         cols = np.flatnonzero(np.isfinite(drops))
         az = heading + np.arctan(left_slope.astype(np.float64)[cols])
-        t = np.arange(0.0, cfg.drop_mark_m + 1e-9, 0.5 / cfg.cells_per_metre)
+        t = np.arange(0.0, depth_m + 1e-9, 0.5 / cfg.cells_per_metre)
         dist = drops[cols][:, None] + t[None, :]
         x = gps[0] + dist * np.cos(az)[:, None]
         y = gps[1] + dist * np.sin(az)[:, None]

@@ -137,3 +137,34 @@ def floor_drops(
     if int(drop.sum()) < cfg.drop_min_columns:
         return np.full(cols, np.nan)
     return np.where(drop, edge, np.nan)
+
+
+def floor_holes(
+    horizontal: np.ndarray,
+    height: np.ndarray,
+    valid: np.ndarray,
+    camera_height: float,
+    config: AgentConfig,
+) -> np.ndarray:
+    """Per image column, the nearest horizontal distance where a ray passed through the
+    floor's plane without meeting floor (NaN: none).
+
+    `floor_drops` needs the floor's end in view, which the camera's lowest ray reaches only
+    from `camera_height / tan(vfov / 2)` away (1.4 m): walking up to a stairwell, or turning
+    at its edge, the bottom rows already see the treads or the storey below through the hole,
+    and the drop went unnoticed (the stairwell was mapped as free floor). A point more than
+    `hole_min_depth_m` below the agent's floor proves a hole where its ray crossed the floor's
+    height: `horizontal * camera_height / (camera_height - height)`, at or past the real edge.
+    Heights are from the agent's floor (only meaningful while it stands on one).
+    """
+    cfg = config
+    deep = valid & (height < -cfg.hole_min_depth_m)
+    if not deep.any():
+        return np.full(height.shape[1], np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = horizontal * camera_height / (camera_height - height)
+    nearest = np.where(deep, cross, np.inf).min(axis=0)
+    hole = np.isfinite(nearest) & (nearest < cfg.drop_max_m)
+    if int(hole.sum()) < cfg.drop_min_columns:
+        return np.full(height.shape[1], np.nan)
+    return np.where(hole, nearest, np.nan)

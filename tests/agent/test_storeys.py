@@ -15,6 +15,7 @@ from objnav_mj.agent.exploration import FlightWalk, NearestFrontier
 from objnav_mj.agent.geometry import dominant_orientation
 from objnav_mj.agent.mapping import STAIRS_DOWN, STAIRS_UP, ObstacleMap
 from objnav_mj.agent.modes import Reason
+from objnav_mj.agent.stairs import floor_holes
 from objnav_mj.agent.storeys import elevation, storey_of
 from objnav_mj.agent.synthetic import Box, BoxWorld, room_world, two_storey_world
 from objnav_mj.types import Action, CameraIntrinsics
@@ -242,6 +243,38 @@ def test_a_drop_at_the_top_of_a_flight_is_stairs_down(intr):
         _map_of(world, AgentConfig(), drops=False),
     ):
         assert plain.explored[rows, cols].all() and not plain.stairs.any()
+
+
+def test_a_stairwell_too_close_for_its_edge_is_stairs_down_by_its_hole(intr):
+    # 1.16 m before the top of the flight the camera's lowest ray (1.43 m out) already meets
+    # the treads below the floor: the floor's end is out of view, but those points prove the
+    # rays crossed the floor's height over a hole: those cells (not a strip past them: a
+    # crossing can be at the hole's far side) are stairs down, the stairwell stays unknown.
+    # Without the rule the stairwell was free floor
+    world = _upstairs_world(intr, 8.2, 7.3, 180.0)  # agent frame: the edge 1.16 m ahead
+    omap = _map_of(world, AgentConfig())
+    rows, cols = _footprint(omap, 1.3, 1.45, -0.3, 0.3)  # where the lowest rays cross
+    far_rows, far_cols = _footprint(omap, 1.7, 2.8, -0.3, 0.3)  # the stairwell past them
+    assert (omap.stairs[rows, cols] == STAIRS_DOWN).mean() > 0.8
+    assert not omap.explored[far_rows, far_cols].any()
+    plain = _map_of(world, AgentConfig(floor_holes=False))
+    assert not plain.stairs.any() and plain.explored[far_rows, far_cols].all()
+
+
+def test_floor_holes_put_the_hole_where_the_ray_crossed_the_floor():
+    cfg = AgentConfig()
+    horizontal = np.full((4, 5), 1.0)
+    height = np.zeros((4, 5))  # floor everywhere ...
+    height[0, :] = -0.5  # ... but the top row's rays end 0.5 m below it, 2 m out
+    horizontal[0, :] = 2.0
+    valid = np.ones((4, 5), bool)
+    holes = floor_holes(horizontal, height, valid, 0.88, cfg)
+    assert holes == pytest.approx(np.full(5, 2.0 * 0.88 / 1.38))
+    height[0, :] = -0.05  # within the tolerance of a floor: no hole
+    assert np.isnan(floor_holes(horizontal, height, valid, 0.88, cfg)).all()
+    height[0, :] = -0.5
+    valid[0, 2:] = False  # two columns are fewer than drop_min_columns
+    assert np.isnan(floor_holes(horizontal, height, valid, 0.88, cfg)).all()
 
 
 def test_an_open_floor_or_a_wall_is_no_drop(intr):
