@@ -312,8 +312,8 @@ class AgentConfig(BaseModel):
     )
     floor_holes: bool = Field(
         True,
-        description="points far below the floor mark stairs down where their rays crossed the "
-        "floor's height (a stairwell too close for its edge to be in view; `floor_holes`)",
+        description="points below the floor mark stairs down where their rays crossed the "
+        "floor's height (a stairwell too close for its edge to be in view; stairs.floor_holes)",
     )
     hole_min_depth_m: float = Field(
         0.1, gt=0, description="a point this far below the agent's floor proves a hole"
