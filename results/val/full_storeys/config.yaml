@@ -136,6 +136,8 @@ config:
     drop_max_m: 4.0
     drop_min_columns: 3
     drop_mark_m: 0.6
+    floor_holes: true
+    hole_min_depth_m: 0.1
     side_flights: true
     side_flight_edge_gap_m: 0.3
     side_flight_min_height_m: 0.12
@@ -269,6 +271,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: acdbfb4a8f264dd829003aa4532c806be4eb405b
+  git_commit: 4ca12d5a8cf232b8f1f70f3d80e74fe563d1b839+dirty
   scene_generator: 1.1.0
-created_utc: '2026-12-23T19:08:27Z'
+created_utc: '2026-12-23T21:29:16Z'
