@@ -100,6 +100,7 @@ config:
     goal_face_tolerance_deg: 25.0
     goal_forget_after_missed: 3
     goal_near_surface_quantile: 0.05
+    object_depth_gap_m: 0.5
     same_object_m: 0.75
     goal_blacklist_radius_m: 1.0
     contradiction_match_m: 0.12
@@ -122,6 +123,7 @@ config:
     storey_awareness: true
     storey_height_m: 3.0
     storey_snap_m: 1.0
+    goal_other_storey_margin_m: 0.5
     stairs_from_depth: true
     stair_max_rise_m: 0.2
     stair_min_rise_m: 0.08
@@ -134,6 +136,8 @@ config:
     drop_max_m: 4.0
     drop_min_columns: 3
     drop_mark_m: 0.6
+    floor_holes: true
+    hole_min_depth_m: 0.1
     side_flights: true
     side_flight_edge_gap_m: 0.3
     side_flight_min_height_m: 0.12
@@ -158,7 +162,7 @@ config:
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
-    stair_axis_snap_deg: 30.0
+    stair_axis_snap_deg: 45.0
     stair_walls_radius_m: 5.0
     stair_line_shift_m: 0.1
     stair_commit_max_steps: 80
@@ -258,7 +262,7 @@ data:
   episodes_file: episodes/val.json.gz
   episodes_sha256: 9f78f6a3af47dfeedf458e316df8eac5c3b046a7e899cda393c957c61b0ed413
   scenes_sha256: fd2b187381a9d05e3baa5022e7433d682fe323f495d331cdc9609884c5f33287
-  detector_sha256: 3da12e02cc7a356ce0536262f237677e2a21f5c43cf9a7b7bfeb0fdd80a1abb8
+  detector_sha256: 8c5ad5e51be8258e2d2c3f4915afa5850cb2ff5b3094f7660308d8f90de77915
 software:
   python: 3.11.7
   objnav-mj: 0.1.0
@@ -267,6 +271,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 9f6eb59ef428bb89dbcdd8c4beb55769600126be
+  git_commit: 871e835aeec11571413b3a865a51724b177d96d9
   scene_generator: 1.1.0
-created_utc: '2026-12-21T21:31:25Z'
+created_utc: '2026-12-23T22:24:25Z'
