@@ -103,13 +103,14 @@ class ObstacleMap:
                 self._mark_stairs(fwd, left, gps, heading, steps.down, STAIRS_DOWN)
         edges = None
         if drops and cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
-            edges = floor_drops(horizontal, height - standing, valid, cfg)
+            floor_height = height - standing  # heights from the floor the agent stands on
+            edges = floor_drops(horizontal, floor_height, valid, cfg)
             if np.isfinite(edges).any():
                 self._mark_drops(edges, left_slope, gps, heading, cfg.drop_mark_m)
             if cfg.floor_holes:
                 # a crossing can lie anywhere over the hole, up to its far side: only its own
                 # cell is stairs down (a strip past it could cover the stairwell's far rail)
-                holes = floor_holes(horizontal, height - standing, valid, camera_height, cfg)
+                holes = floor_holes(horizontal, floor_height, valid, camera_height, cfg)
                 if np.isfinite(holes).any():
                     self._mark_drops(holes, left_slope, gps, heading, 0.0)
                     edges = np.fmin(edges, holes)

@@ -134,9 +134,15 @@ def floor_drops(
     hole2 = ~valid[r2, ci] | (height[r2, ci] < below)
     edge = horizontal[np.clip(top, 0, rows - 1), ci]
     drop = (run >= 1) & (top >= 2) & hole1 & hole2 & (edge < cfg.drop_max_m)
-    if int(drop.sum()) < cfg.drop_min_columns:
-        return np.full(cols, np.nan)
-    return np.where(drop, edge, np.nan)
+    return _enough_columns(drop, edge, cfg)
+
+
+def _enough_columns(hit: np.ndarray, distance: np.ndarray, config: AgentConfig) -> np.ndarray:
+    """`distance` where `hit`, NaN elsewhere; all NaN when fewer than `drop_min_columns`
+    columns hit (one frame's evidence for a drop or a hole)."""
+    if int(hit.sum()) < config.drop_min_columns:
+        return np.full(hit.shape, np.nan)
+    return np.where(hit, distance, np.nan)
 
 
 def floor_holes(
@@ -161,10 +167,7 @@ def floor_holes(
     deep = valid & (height < -cfg.hole_min_depth_m)
     if not deep.any():
         return np.full(height.shape[1], np.nan)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cross = horizontal * camera_height / (camera_height - height)
-    nearest = np.where(deep, cross, np.inf).min(axis=0)
-    hole = np.isfinite(nearest) & (nearest < cfg.drop_max_m)
-    if int(hole.sum()) < cfg.drop_min_columns:
-        return np.full(height.shape[1], np.nan)
-    return np.where(hole, nearest, np.nan)
+    cross = np.full(height.shape, np.inf)
+    cross[deep] = horizontal[deep] * camera_height / (camera_height - height[deep])
+    nearest = cross.min(axis=0)
+    return _enough_columns(np.isfinite(nearest) & (nearest < cfg.drop_max_m), nearest, cfg)

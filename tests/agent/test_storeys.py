@@ -270,7 +270,7 @@ def test_floor_holes_put_the_hole_where_the_ray_crossed_the_floor():
     valid = np.ones((4, 5), bool)
     holes = floor_holes(horizontal, height, valid, 0.88, cfg)
     assert holes == pytest.approx(np.full(5, 2.0 * 0.88 / 1.38))
-    height[0, :] = -0.05  # within the tolerance of a floor: no hole
+    height[0, :] = -0.05  # less than hole_min_depth_m below the floor: no hole
     assert np.isnan(floor_holes(horizontal, height, valid, 0.88, cfg)).all()
     height[0, :] = -0.5
     valid[0, 2:] = False  # two columns are fewer than drop_min_columns
