@@ -5,7 +5,9 @@ subtracts the VLM call). The goal is set to a category that is not in the house,
 explores (and, once everything is seen, patrols) for the whole episode and the map keeps
 growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all episodes.
 The figures are printed with the detector and, once more, without its share (`detector_ms`:
-with the default learned detector that is the network, which has its own budget).
+with the default learned detector that is the network, which has its own budget); with the
+learned detector the network's own call (onnxruntime `session.run`) is timed apart too, so the
+detector's share splits into the network and the rest (resizing, regions, masks, describing).
 
     taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val_v1.json.gz \
         --scenes-root scenes -n 3
@@ -24,13 +26,14 @@ import math
 import os
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-from objnav_mj.agent import AgentConfig, make_agent  # noqa: E402
+from objnav_mj.agent import Agent, AgentConfig, make_agent  # noqa: E402
 from objnav_mj.agent.synthetic import room_world  # noqa: E402
 from objnav_mj.types import Action, CameraIntrinsics  # noqa: E402
 from objnav_mj.vlm.config import VLMConfig  # noqa: E402
@@ -39,7 +42,44 @@ from objnav_mj.vlm.factory import make_backend  # noqa: E402
 ABSENT = "absent_object"
 
 
-def run_env(args: argparse.Namespace, agent, sim: dict) -> list[list[dict]]:  # noqa: ANN001
+class TimedSession:
+    """Wraps an onnxruntime session: times each `run` (the learned detector's network)."""
+
+    def __init__(self, session: Any) -> None:  # an onnxruntime InferenceSession
+        self.session = session
+        self.ms = 0.0
+
+    def run(self, *args: Any, **kwargs: Any) -> Any:
+        """The wrapped call, timed (wall clock)."""
+        t = time.perf_counter()
+        out = self.session.run(*args, **kwargs)
+        self.ms += (time.perf_counter() - t) * 1e3
+        return out
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.session, name)
+
+
+def time_network(agent: Agent) -> TimedSession | None:
+    """Put a TimedSession in the agent's learned detector; None for other detectors."""
+    detector = getattr(agent, "detector", None)
+    if detector is None or not hasattr(detector, "session"):
+        return None
+    detector.session = TimedSession(detector.session)
+    return detector.session
+
+
+def step_timing(agent: Agent, network: TimedSession | None) -> dict:
+    """This step's timings (the agent's own, and the network's when it is timed apart)."""
+    out = {"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing}
+    if network is not None:
+        out["network_ms"], network.ms = network.ms, 0.0
+    return out
+
+
+def run_env(
+    args: argparse.Namespace, agent: Agent, sim: dict, network: TimedSession | None
+) -> list[list[dict]]:
     """Episodes through the real env; returns per-episode lists of per-step timings."""
     from objnav_mj.episodes.schema import load_episodes
     from objnav_mj.sim.config import SimConfig
@@ -55,7 +95,7 @@ def run_env(args: argparse.Namespace, agent, sim: dict) -> list[list[dict]]:  # 
         steps, done = [], False
         while not done:
             action = agent.act(env.agent_observation(obs))
-            steps.append({"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing})
+            steps.append(step_timing(agent, network))
             obs, _, term, trunc, _ = env.step(int(action))
             done = term or trunc or action == Action.STOP
         out.append(steps)
@@ -64,7 +104,9 @@ def run_env(args: argparse.Namespace, agent, sim: dict) -> list[list[dict]]:  # 
     return out
 
 
-def run_synthetic(args: argparse.Namespace, agent) -> list[list[dict]]:  # noqa: ANN001
+def run_synthetic(
+    args: argparse.Namespace, agent: Agent, network: TimedSession | None
+) -> list[list[dict]]:
     """The two-room box world at 640x480 (slow to ray-cast, but needs no MuJoCo)."""
     intr = CameraIntrinsics(640, 480, math.radians(79.0), 0.5, 5.0)
     out = []
@@ -74,7 +116,7 @@ def run_synthetic(args: argparse.Namespace, agent) -> list[list[dict]]:  # noqa:
         steps = []
         for _ in range(args.steps):
             action = agent.act(world.observe(ABSENT))
-            steps.append({"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing})
+            steps.append(step_timing(agent, network))
             if action == Action.STOP:
                 break
             world.step(action)
@@ -107,21 +149,28 @@ def main() -> None:
     args.variant = cfg.variant
     vlm = make_backend(VLMConfig(backend="prior")) if cfg.variant == "full" else None
     agent = make_agent(cfg, vlm)
+    network = time_network(agent)
     t0 = time.perf_counter()
     if args.source == "env":
         if args.episodes is None or args.scenes_root is None:
             ap.error("--source env needs --episodes and --scenes-root")
-        runs = run_env(args, agent, sim)
+        runs = run_env(args, agent, sim, network)
     else:
-        runs = run_synthetic(args, agent)
+        runs = run_synthetic(args, agent, network)
     all_ms = window(runs, 1, 10**6)
     print(
         f"cpu affinity: {sorted(os.sched_getaffinity(0))}; variant {args.variant}; "
         f"config {args.config or '-'} (sim {sim or 'defaults'}); "
         f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
     )
-    for key in ("map_ms", "detector_ms", "value_map_ms", "policy_planning_ms"):
-        print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
+    if network is not None:
+        for run in runs:
+            for s in run:
+                s["detector_rest_ms"] = s.get("detector_ms", 0.0) - s["network_ms"]
+    keys = ("map_ms", "detector_ms", "network_ms", "detector_rest_ms")
+    for key in (*keys, "value_map_ms", "policy_planning_ms"):
+        if key in runs[0][0]:
+            print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
     for run in runs:  # the network's share apart: its own budget is issue 12's 20 ms a frame
         for s in run:
             s["without_detector_ms"] = s["ms"] - s.get("detector_ms", 0.0)

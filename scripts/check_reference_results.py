@@ -2,12 +2,14 @@
 
     python scripts/check_reference_results.py            # report tables (seconds)
     python scripts/check_reference_results.py --runs     # also rerun results/mini_v1 (minutes)
+    python scripts/check_reference_results.py --runs val_v1   # or another split's runs
 
 Reports: `objnav-bench report` on every committed run directory under results/ must rewrite its
 report/ files byte for byte, and `objnav-bench compare` the split's summary.md / compare.*.
-Runs (--runs): `objnav-bench run` with each results/mini_v1/<agent>/config.yaml must give the same
-records (every field except the timing ones, compared exactly; file order may differ because
-workers finish in any order). Exits 1 listing every difference.
+Runs (--runs [SPLIT]): `objnav-bench run` with each results/SPLIT/<agent>/config.yaml (mini_v1
+unless named) must give the same records (every field except the timing ones, compared
+exactly; file order may differ because workers finish in any order). Exits 1 listing every
+difference.
 """
 
 from __future__ import annotations
@@ -87,14 +89,18 @@ def compare_records(expected: Path, actual: Path) -> list[str]:
     return problems
 
 
-def check_runs(results: Path, tmp: Path, workers: int) -> list[str]:
-    """Rerun each results/mini_v1/<agent> from its config.yaml; list record differences."""
+def check_runs(results: Path, tmp: Path, workers: int, split: str = "mini_v1") -> list[str]:
+    """Rerun each results/<split>/<agent> from its config.yaml; list record differences."""
+    split_dir = results / split
+    if not split_dir.is_dir():
+        raise SystemExit(f"{split_dir}: no reference results for split {split!r}")
     problems = []
-    for run_dir in sorted(p for p in (results / "mini_v1").iterdir() if p.is_dir()):
+    run_dirs = sorted(p for p in split_dir.iterdir() if (p / "config.yaml").is_file())
+    for run_dir in run_dirs:
         config = yaml.safe_load((run_dir / "config.yaml").read_text())["config"]
-        config_file = tmp / f"mini_v1-{run_dir.name}.yaml"
+        config_file = tmp / f"{split}-{run_dir.name}.yaml"
         config_file.write_text(yaml.safe_dump(config))
-        out = tmp / "runs" / run_dir.name
+        out = tmp / "runs" / split / run_dir.name
         args = ["run", "--config", str(config_file), "--out", str(out), "--no-progress"]
         _invoke([*args, "--workers", str(workers), "save_steps=false"])
         problems += compare_records(run_dir / "episodes.jsonl", out / "episodes.jsonl")
@@ -108,7 +114,14 @@ def _verdict(problems: list[str]) -> str:
 def main_cli() -> int:
     """Entry point; prints what differs and returns 1 if anything does."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", action="store_true", help="also rerun results/mini_v1")
+    parser.add_argument(
+        "--runs",
+        nargs="?",
+        const="mini_v1",
+        default=None,
+        metavar="SPLIT",
+        help="also rerun results/SPLIT's runs (mini_v1 when no split is named)",
+    )
     parser.add_argument("--workers", type=int, default=2, help="worker processes for --runs")
     parser.add_argument("--results", type=Path, default=ROOT / "results")
     args = parser.parse_args()
@@ -117,8 +130,8 @@ def main_cli() -> int:
         problems = check_reports(args.results, tmp)
         print(f"reports: {_verdict(problems)}")
         if args.runs:
-            run_problems = check_runs(args.results, tmp, args.workers)
-            print(f"mini_v1 runs: {_verdict(run_problems)}")
+            run_problems = check_runs(args.results, tmp, args.workers, args.runs)
+            print(f"{args.runs} runs: {_verdict(run_problems)}")
             problems += run_problems
     for p in problems:
         print(p)

@@ -45,3 +45,9 @@ def test_record_comparison_ignores_timing_only(tmp_path):
     check = _script().compare_records
     assert check(tmp_path / "a.jsonl", tmp_path / "b.jsonl") == []
     assert len(check(tmp_path / "a.jsonl", tmp_path / "c.jsonl")) == 1
+
+
+def test_rerunning_a_split_without_results_names_it(tmp_path):
+    (tmp_path / "results").mkdir()
+    with pytest.raises(SystemExit, match="no reference results for split 'val_v9'"):
+        _script().check_runs(tmp_path / "results", tmp_path / "out", workers=1, split="val_v9")
