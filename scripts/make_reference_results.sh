@@ -7,6 +7,12 @@
 #
 # Runs go to runs/reference-<split>-<sha>/ (resumable: rerun after an interruption); only the small
 # files (config.yaml, episodes.jsonl, report tables) are copied into results/, not step files.
+#
+# The v1 tables keep the v1 perception, the semantic sensor through its noise model
+# (agent.detector=gt_noisy), so that they stay comparable with every v1 figure before the learned
+# RGB-D detector became the default; the learned detector on v1 houses is measured by
+# `objnav-bench eval-detector --split val_v1` (docs/detector.md) and on v2 by
+# scripts/make_reference_results_v2.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v objnav-bench > /dev/null || { echo "objnav-bench not found: pip install -e . (or activate the venv)" >&2; exit 2; }
@@ -17,7 +23,7 @@ for split in "${splits[@]}"; do
   sha=$(sha256sum "episodes/${split}.json.gz" | cut -c1-12)
   runs="runs/reference-${split}-${sha}"
   objnav-bench ablate --preset baselines --split "${split}" --out "${runs}" --no-progress \
-    > /dev/null
+    agent.detector=gt_noisy > /dev/null
   dest="results/${split}"
   mkdir -p "${dest}"
   for run in full frontier random; do
