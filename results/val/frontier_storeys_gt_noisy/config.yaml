@@ -100,6 +100,7 @@ config:
     goal_face_tolerance_deg: 25.0
     goal_forget_after_missed: 3
     goal_near_surface_quantile: 0.05
+    object_depth_gap_m: 0.5
     same_object_m: 0.75
     goal_blacklist_radius_m: 1.0
     contradiction_match_m: 0.12
@@ -122,6 +123,7 @@ config:
     storey_awareness: true
     storey_height_m: 3.0
     storey_snap_m: 1.0
+    goal_other_storey_margin_m: 0.5
     stairs_from_depth: true
     stair_max_rise_m: 0.2
     stair_min_rise_m: 0.08
@@ -134,6 +136,8 @@ config:
     drop_max_m: 4.0
     drop_min_columns: 3
     drop_mark_m: 0.6
+    floor_holes: true
+    hole_min_depth_m: 0.1
     side_flights: true
     side_flight_edge_gap_m: 0.3
     side_flight_min_height_m: 0.12
@@ -158,7 +162,7 @@ config:
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
-    stair_axis_snap_deg: 30.0
+    stair_axis_snap_deg: 45.0
     stair_walls_radius_m: 5.0
     stair_line_shift_m: 0.1
     stair_commit_max_steps: 80
@@ -266,6 +270,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 00307de03903bac549cfb4393f20f3131dd48f40
+  git_commit: 6e5629be0df4dac5004989efe3bc75e2772b050c
   scene_generator: 1.1.0
-created_utc: '2026-12-21T18:55:32Z'
+created_utc: '2026-12-24T00:20:05Z'
