@@ -100,6 +100,7 @@ config:
     goal_face_tolerance_deg: 25.0
     goal_forget_after_missed: 3
     goal_near_surface_quantile: 0.05
+    object_depth_gap_m: 0.5
     same_object_m: 0.75
     goal_blacklist_radius_m: 1.0
     contradiction_match_m: 0.12
@@ -122,6 +123,7 @@ config:
     storey_awareness: true
     storey_height_m: 3.0
     storey_snap_m: 1.0
+    goal_other_storey_margin_m: 0.5
     stairs_from_depth: true
     stair_max_rise_m: 0.2
     stair_min_rise_m: 0.08
@@ -134,10 +136,33 @@ config:
     drop_max_m: 4.0
     drop_min_columns: 3
     drop_mark_m: 0.6
+    floor_holes: true
+    hole_min_depth_m: 0.1
+    side_flights: true
+    side_flight_edge_gap_m: 0.3
+    side_flight_min_height_m: 0.12
+    side_flight_max_height_m: 3.5
+    side_flight_slope:
+    - 0.45
+    - 0.8
+    side_flight_max_residual_m: 0.07
+    side_flight_bin_m: 0.1
+    side_flight_outlier_m: 0.15
+    side_flight_min_inliers: 0.6
+    side_flight_min_length_m: 0.8
+    side_flight_max_width_m: 0.4
+    side_flight_min_cells: 12
+    side_flight_rail_height_m: 0.95
+    side_flight_max_extrapolation_m: 3.0
+    side_flight_floor_check_m: 0.5
+    side_flight_mark_from_m: 0.25
+    side_flight_mark_width_m: 0.5
+    side_flight_same_m: 0.5
+    side_flight_mark_max_m: 2.5
     stair_commit: true
     stair_commit_m: 0.1
     stair_commit_lookahead_m: 0.6
-    stair_axis_snap_deg: 30.0
+    stair_axis_snap_deg: 45.0
     stair_walls_radius_m: 5.0
     stair_line_shift_m: 0.1
     stair_commit_max_steps: 80
@@ -215,6 +240,7 @@ config:
     loop_max_new_cells: 2
     exhausted_steps: 20
     level_height_m: 1.5
+    on_floor_m: 0.25
 sensors:
   rgb:
   - 480
@@ -244,6 +270,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: e248d5df6cef9eb15c1c053f4a5bd94c1265346d+dirty
+  git_commit: 94ff08978b05e8f07d824d365618d62ce31acc4c
   scene_generator: 1.1.0
-created_utc: '2026-12-21T14:38:11Z'
+created_utc: '2026-12-24T01:21:16Z'
