@@ -167,9 +167,15 @@ def main() -> None:
         for run in runs:
             for s in run:
                 s["detector_rest_ms"] = s.get("detector_ms", 0.0) - s["network_ms"]
-    keys = ("map_ms", "detector_ms", "network_ms", "detector_rest_ms")
-    for key in (*keys, "value_map_ms", "policy_planning_ms"):
-        if key in runs[0][0]:
+    for key in (
+        "map_ms",
+        "detector_ms",
+        "network_ms",
+        "detector_rest_ms",
+        "value_map_ms",
+        "policy_planning_ms",
+    ):
+        if all(key in s for r in runs for s in r):  # network_ms: learned detector only
             print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
     for run in runs:  # the network's share apart: its own budget is issue 12's 20 ms a frame
         for s in run:
