@@ -70,10 +70,14 @@ def time_network(agent: Agent) -> TimedSession | None:
 
 
 def step_timing(agent: Agent, network: TimedSession | None) -> dict:
-    """This step's timings (the agent's own, and the network's when it is timed apart)."""
+    """This step's timings: the agent's own, without the detector's share (the network has its
+    own budget, issue 12's 20 ms a frame), and the network apart when it is timed."""
     out = {"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing}
+    detector_ms = out.get("detector_ms", 0.0)
+    out["without_detector_ms"] = out["ms"] - detector_ms
     if network is not None:
         out["network_ms"], network.ms = network.ms, 0.0
+        out["detector_rest_ms"] = detector_ms - out["network_ms"]
     return out
 
 
@@ -163,10 +167,6 @@ def main() -> None:
         f"config {args.config or '-'} (sim {sim or 'defaults'}); "
         f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
     )
-    if network is not None:
-        for run in runs:
-            for s in run:
-                s["detector_rest_ms"] = s.get("detector_ms", 0.0) - s["network_ms"]
     for key in (
         "map_ms",
         "detector_ms",
@@ -177,9 +177,6 @@ def main() -> None:
     ):
         if all(key in s for r in runs for s in r):  # network_ms: learned detector only
             print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
-    for run in runs:  # the network's share apart: its own budget is issue 12's 20 ms a frame
-        for s in run:
-            s["without_detector_ms"] = s["ms"] - s.get("detector_ms", 0.0)
     for key, label in (
         ("ms", "wall clock"),
         ("cpu", "process CPU time"),
