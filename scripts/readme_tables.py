@@ -1,0 +1,130 @@
+"""Write the README's results table from the committed reference runs under results/.
+
+    python scripts/readme_tables.py            # rewrite the table in README.md
+    python scripts/readme_tables.py --check    # exit 1 if README.md disagrees with results/
+
+Each row is one committed run directory, results/<split>/<run>/: its N, SR and SPL with their
+95% CIs come from report/overall.csv (which scripts/check_reference_results.py regenerates from
+the run's records) and its detector from config.yaml. The table sits between two marker
+comments in README.md, so that no figure in it is typed by hand.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+BEGIN = "<!-- results-table:begin (scripts/readme_tables.py writes this; do not edit) -->"
+END = "<!-- results-table:end -->"
+
+
+@dataclass(frozen=True)
+class Row:
+    """One README row: a committed run and how the table names it."""
+
+    split: str
+    run: str
+    agent: str
+    perceives: bool = True
+
+
+# headline runs, in table order; a run missing from results/ is an error, not a gap
+ROWS = (
+    Row("val", "full", "full (paper agent, `prior` scorer)"),
+    Row("val", "frontier", "frontier (nearest frontier, no VLM)"),
+    Row("val", "random", "random (random walk + detector)"),
+    Row("val", "oracle", "oracle (geodesic shortest path)", perceives=False),
+    Row("val", "full_storeys", "full_storeys (3-D GPS, a map per storey)"),
+    Row("val", "frontier_storeys", "frontier_storeys (3-D GPS, a map per storey)"),
+    Row("val", "full_gt_noisy", "full"),
+    Row("val", "frontier_gt_noisy", "frontier"),
+    Row("val", "random_gt_noisy", "random"),
+    Row("val", "full_storeys_gt_noisy", "full_storeys"),
+    Row("val", "frontier_storeys_gt_noisy", "frontier_storeys"),
+    Row("val_v1", "full", "full (paper agent, `prior` scorer)"),
+    Row("val_v1", "frontier", "frontier (nearest frontier, no VLM)"),
+    Row("val_v1", "random", "random (random walk + detector)"),
+)
+HEADER = (
+    "| split | run | detector | N | SR (%) | SR 95% CI | SPL (%) | SPL 95% CI |",
+    "| --- | --- | --- | --- | --- | --- | --- | --- |",
+)
+
+
+class TableError(Exception):
+    """results/ lacks a run the table needs, or README.md lacks the markers."""
+
+
+def _overall(run_dir: Path) -> dict[str, float]:
+    path = run_dir / "report" / "overall.csv"
+    if not path.is_file():
+        raise TableError(f"{path}: missing (run `objnav-bench report {run_dir}`)")
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) != 1:
+        raise TableError(f"{path}: expected one row, found {len(rows)}")
+    return {k: float(v) for k, v in rows[0].items()}
+
+
+def _detector(run_dir: Path, row: Row) -> str:
+    if not row.perceives:
+        return "none (ground truth)"
+    config = yaml.safe_load((run_dir / "config.yaml").read_text())["config"]
+    return f"`{config['agent']['detector']['kind']}`"
+
+
+def table(results: Path) -> str:
+    """The Markdown table of every row in ROWS, figures rounded as the reports round them."""
+    lines = list(HEADER)
+    for row in ROWS:
+        run_dir = results / row.split / row.run
+        o = _overall(run_dir)
+        lines.append(
+            f"| `{row.split}` | {row.agent} | {_detector(run_dir, row)} | {int(o['N'])} "
+            f"| {o['SR']:.1f} | {o['SR_lo']:.1f}-{o['SR_hi']:.1f} "
+            f"| {o['SPL']:.1f} | {o['SPL_lo']:.1f}-{o['SPL_hi']:.1f} |"
+        )
+    return "\n".join(lines)
+
+
+def with_table(readme: str, results: Path) -> str:
+    """README text with the block between the markers replaced by the generated table."""
+    if readme.count(BEGIN) != 1 or readme.count(END) != 1:
+        raise TableError(f"README.md: needs exactly one {BEGIN!r} and one {END!r} line")
+    head, rest = readme.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    return f"{head}{BEGIN}\n{table(results)}\n{END}{tail}"
+
+
+def main_cli(argv: list[str] | None = None) -> int:
+    """Rewrite README.md (or, with --check, say whether it is current); 1 if it is not."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true", help="do not write; exit 1 if out of date")
+    ap.add_argument("--readme", type=Path, default=ROOT / "README.md")
+    ap.add_argument("--results", type=Path, default=ROOT / "results")
+    args = ap.parse_args(argv)
+    try:
+        text = args.readme.read_text()
+        new = with_table(text, args.results)
+    except (TableError, OSError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if new == text:
+        print(f"{args.readme}: results table up to date")
+        return 0
+    if args.check:
+        print(f"{args.readme}: results table differs from results/; run {Path(__file__).name}")
+        return 1
+    args.readme.write_text(new)
+    print(f"{args.readme}: results table written")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_cli())
