@@ -9,8 +9,8 @@
 # files (config.yaml, episodes.jsonl, report tables) are copied into results/, not step files.
 #
 # The v1 tables keep the v1 perception, the semantic sensor through its noise model
-# (agent.detector=gt_noisy), so that they stay comparable with every v1 figure before the learned
-# RGB-D detector became the default; the learned detector on v1 houses is measured by
+# (agent.detector=gt_noisy), so that they stay comparable with every v1 figure; the learned
+# RGB-D detector (every agent's default) is measured on v1 houses by
 # `objnav-bench eval-detector --split val_v1` (docs/detector.md) and on v2 by
 # scripts/make_reference_results_v2.sh.
 set -euo pipefail

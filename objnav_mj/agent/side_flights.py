@@ -12,7 +12,7 @@ flight. Its foot is where the line comes down to the floor (to handrail height w
 balustrade was seen: building codes put the handrail 0.86-1.0 m above the nosings), and the
 flight itself lies on the far side of the line from where the agent saw it: the explorer marks
 a strip there, from the foot up, as stairs up, so its flight frontier and flight walk take
-over as for a flight seen from its foot (docs/agent.md, Storeys and stairs).
+over as for a flight seen from its foot (docs/storeys.md).
 """
 
 from __future__ import annotations

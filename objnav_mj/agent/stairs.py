@@ -158,7 +158,7 @@ def floor_holes(
     `floor_drops` needs the floor's end in view, which the camera's lowest ray reaches only
     from `camera_height / tan(vfov / 2)` away (1.4 m): walking up to a stairwell, or turning
     at its edge, the bottom rows already see the treads or the storey below through the hole,
-    and the drop went unnoticed (the stairwell was mapped as free floor). A point more than
+    and the drop rule alone would map the stairwell as free floor. A point more than
     `hole_min_depth_m` below the agent's floor proves a hole where its ray crossed the floor's
     height: `horizontal * camera_height / (camera_height - height)`, at or past the real edge.
     Heights are from the agent's floor (only meaningful while it stands on one).

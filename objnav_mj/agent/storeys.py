@@ -5,7 +5,7 @@ above the start); the storey index (relative to the start storey: +1 above, -1 b
 `round(z / storey_height_m)`, switched only once z is within `storey_snap_m` of that storey's
 floor, so the half-way landing of a staircase does not flip maps back and forth. Without a z
 component the agent cannot tell storeys apart from its sensors: it stays on storey 0 and maps
-every floor into one grid (the "no storey awareness" ablation). See docs/agent.md, Storeys.
+every floor into one grid (the "no storey awareness" ablation). See docs/storeys.md.
 """
 
 from __future__ import annotations

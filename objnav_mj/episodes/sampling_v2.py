@@ -12,8 +12,8 @@ Per episode, in this order:
   Given the plan, each house is sampled on its own, so houses can run in parallel;
 - d0 stratum: one of `strata` (geodesic metres to the nearest goal view point; every bin is
   >= `min_geodesic` = 3 m), dealt from split-wide quotas in `strata_weights` shares (without
-  weights, each house cycles over a shuffled list of them); since 2.2.0 none planned under
-  6 m, where a random walk with the detector solved about half of its episodes on train and
+  weights, each house cycles over a shuffled list of them); by default none planned under
+  6 m, where a random walk with the detector solves about half of its episodes on train and
   val houses, and equal shares of the five others;
 - in a house with two storeys, `cross_storey_share` of its episodes start on a storey where no
   goal instance is (every goal on the other storey); the others start on a storey with one;
@@ -76,9 +76,9 @@ class SamplingConfigV2(BaseModel):
     share_bounds: tuple[float, float] = (0.12, 0.22)
     """Each category's share of a planned split's episodes (uniform would be 1/6)."""
     max_single_per_house: int = Field(4, ge=1)
-    """Episodes of one house whose category it holds once (planned splits). 4 since 2.2.0 (3
-    before): with 3 and the category shares, the plan's best on the 220 test houses was 39.8%
-    single-instance episodes."""
+    """Episodes of one house whose category it holds once (planned splits). 4 (episode sampler
+    2.2.0): with 3 and the category shares, the plan's best on the 220 test houses is under
+    40% single-instance episodes."""
     max_multi_per_house: int = Field(2, ge=1)
     """Episodes of one house whose category it holds several times (planned splits)."""
     max_tries: int = Field(60, gt=0)
@@ -86,7 +86,7 @@ class SamplingConfigV2(BaseModel):
     plan_heuristic_weight: float = Field(1.5, ge=1.0)
     """Weighted A* for the start's reachability check (it needs a path, not the shortest): 5-8x
     fewer expansions in two-storey houses. The frozen val and mini episodes come out byte for
-    byte as with the exact search (1.0) that froze them."""
+    byte as with the exact search (1.0)."""
 
     @model_validator(mode="after")
     def _weights_match_strata(self) -> SamplingConfigV2:

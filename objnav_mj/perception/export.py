@@ -33,8 +33,8 @@ class DeployedNet(torch.nn.Module):
     live in the graph (they cost more than the network in numpy); the constants are
     `network_input`'s. The probability is computed as 1 / sum(exp(logits - best logit)),
     which is the softmax of the best class without the full softmax: onnxruntime's Softmax
-    over the class axis of an NCHW tensor cost a third of the whole graph (2.8 of 9.2 ms a
-    frame on one core; docs/detector.md, Speed)."""
+    over the class axis of an NCHW tensor would cost about a third of the whole graph on one
+    CPU core (docs/detector.md, Speed)."""
 
     def __init__(self, net: torch.nn.Module) -> None:
         super().__init__()
