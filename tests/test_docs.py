@@ -50,10 +50,11 @@ def _readme_agent():
     text = README.read_text()
     code = text.split("<!-- agent-example:begin -->", 1)[1].split("<!-- agent-example:end -->")[0]
     code = code.strip().removeprefix("```python").removesuffix("```")
-    assert len([line for line in code.splitlines() if line.strip()]) <= 16
+    assert len([line for line in code.splitlines() if line.strip()]) <= 10
     namespace: dict = {}
     exec(compile(code, "README.md", "exec"), namespace)  # the README's own code, as printed
-    return namespace["make_agent"]()
+    factory = re.search(r"--agent my_agent:(\w+)", text).group(1)  # the command it shows
+    return namespace[factory]()
 
 
 def _obs(depth_m: float) -> Observation:
