@@ -24,6 +24,8 @@ def test_readme_is_short_and_undated():
     assert not DATE.findall(text)
     assert "pip install -e . && objnav-bench run --split val" in text
     assert "pip install -e '.[test]' && pytest -q" in text
+    durations = re.findall(r"\b\d+(?:\.\d+)? ?(?:ms|s|min|minutes?|seconds?|hours?)\b", text)
+    assert len(durations) <= 3, durations  # a val run's time; the suite's, in min and s
 
 
 def test_docs_are_short_and_nearly_undated():
