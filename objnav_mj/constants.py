@@ -69,6 +69,14 @@ IMAGE_HEIGHT = 480
 HFOV_DEG = 79.0
 """Horizontal field of view of the egocentric camera, degrees."""
 
+MAX_CELLS_PER_METRE = 1000.0
+"""Finest obstacle map the agent may build (1 mm cells) and `serve-vlm` accepts: the prior
+scorer sizes its rays from it."""
+
+MAX_MAP_CELLS_PER_SIDE = 8192
+"""Largest side of the agent's obstacle map in cells (map_size_m x cells_per_metre; the
+default is 1280) and of one `serve-vlm` accepts."""
+
 
 def vertical_fov(hfov: float, width: int, height: int) -> float:
     """Vertical field of view (radians; MuJoCo's `fovy` in degrees) of a pinhole camera with

@@ -4,19 +4,25 @@ Built on aiohttp's server (asyncio; HTTP parsing, keep-alive and slow-client han
 aiohttp's), because the endpoint faces untrusted clients and load. What this module adds is the
 policy, all in `ServerLimits`:
 
-- a request-size limit (413), checked from Content-Length before the body is read;
+- a request-size limit (413), checked from Content-Length before the body is read and again
+  while it arrives;
+- two stages with their own budgets: reading the body (`max_reading` connections and
+  `max_reading_bytes` between them; a body that takes longer than `body_timeout_s` gets 408),
+  then work (`max_concurrent` requests parsed, decoded or in the backend). A slot for work is
+  taken only once the whole body is in, so clients trickling their bodies cannot hold the
+  places of those that send them. Past either budget a request is answered 503 with
+  Retry-After at once (never a reset); a large listen backlog lets the kernel queue bursts;
+- JSON parsed off the event loop, after a count of its values in the raw bytes (413 past
+  `max_json_items`, so a body of a million tiny messages is never built), then shape-checked
+  with OpenAI-style errors (`{"error": {"message", "type", "param", "code"}}`, 400 naming the
+  field; at most `max_messages` messages of `max_parts` parts);
 - a decoded-pixel limit per request (413), checked from the PNG/JPEG headers before any image
-  is decoded;
-- a concurrency limit: past `max_concurrent` requests in hand a request is answered 503 with
-  Retry-After at once (never a reset), and a large listen backlog so bursts are queued by the
-  kernel rather than refused;
-- timeouts: an idle or slow-header connection is closed after `idle_timeout_s`, a body that
-  takes longer than `body_timeout_s` gets 408;
-- JSON-shape validation with OpenAI-style errors (`{"error": {"message", "type", "param",
-  "code"}}`, 400 naming the field) and an optional API key (`Authorization: Bearer KEY`, 401).
+  is decoded; every number of `objnav_context` bounded (`context_io.ContextIn`);
+- an idle or slow-header connection closed after `idle_timeout_s`; an optional API key
+  (`Authorization: Bearer KEY`, 401).
 
-Backend calls run one at a time on one thread (the hf backend is not thread-safe); image
-decoding runs on a small pool so it never blocks the event loop.
+Backend calls run one at a time on one thread (the hf backend is not thread-safe); parsing and
+image decoding run on a small pool so they never block the event loop.
 
 The PerceptionContext cannot travel in OpenAI's schema: when the request carries the extra
 field `objnav_context` (the `openai` backend sends it with `send_context`), the server decodes
@@ -52,7 +58,7 @@ from objnav_mj.errors import (
     validation_error_field,
 )
 from objnav_mj.vlm.base import VLMBackend, VLMError, VLMReply, VLMRequest
-from objnav_mj.vlm.context_io import CONTEXT_FIELD, context_from_dict
+from objnav_mj.vlm.context_io import CONTEXT_FIELD, ContextFieldError, context_from_dict
 from objnav_mj.vlm.images import ImageTooLarge, decode_image, open_data_url
 from objnav_mj.vlm.server_limits import ServerLimits
 
@@ -166,9 +172,31 @@ class ChatBody(_Lenient):
     messages: list[ChatMessage] = Field(min_length=1)
 
 
-def _validated_body(raw: Any) -> ChatBody:  # noqa: ANN401 - parsed JSON of any shape
+def _check_counts(raw: dict[str, Any], limits: ServerLimits) -> None:
+    """Messages and parts counted before pydantic builds a model of each."""
+    messages = raw.get("messages")
+    if not isinstance(messages, list):
+        return  # the schema names the problem
+    if len(messages) > limits.max_messages:
+        raise ApiError(
+            400,
+            f"{len(messages)} messages in one request; at most {limits.max_messages}",
+            param="messages",
+        )
+    for k, msg in enumerate(messages):
+        content = msg.get("content") if isinstance(msg, dict) else None
+        if isinstance(content, list) and len(content) > limits.max_parts:
+            raise ApiError(
+                400,
+                f"message {k} has {len(content)} content parts; at most {limits.max_parts}",
+                param=f"messages.{k}.content",
+            )
+
+
+def _validated_body(raw: Any, limits: ServerLimits) -> ChatBody:  # noqa: ANN401 - parsed JSON
     if not isinstance(raw, dict):
         raise ApiError(400, f"request body must be a JSON object, got {type(raw).__name__}")
+    _check_counts(raw, limits)
     try:
         return ChatBody.model_validate(raw)
     except ValidationError as exc:
@@ -195,11 +223,29 @@ def _parts(body: ChatBody) -> tuple[list[str], list[str]]:
     return texts, urls
 
 
+def parse_json_body(body: bytes | bytearray, limits: ServerLimits) -> Any:  # noqa: ANN401
+    """The JSON of a request body, refused (413) before parsing when its raw bytes hold more
+    than `max_json_items` values: every value past a container's first follows a comma, every
+    container opens with a bracket, so their count bounds what json.loads would build."""
+    items = body.count(b",") + body.count(b"{") + body.count(b"[")
+    if items > limits.max_json_items:
+        raise ApiError(
+            413,
+            f"request body holds up to {items} JSON values (commas and brackets); at most "
+            f"{limits.max_json_items}: too many messages, parts or items",
+            code="too_many_items",
+        )
+    try:
+        return json.loads(body)
+    except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
+        raise ApiError(400, f"body is not JSON: {short_repr(str(exc))}") from None
+
+
 def parse_chat_request(raw: Any, limits: ServerLimits | None = None) -> VLMRequest:  # noqa: ANN401
     """OpenAI chat body -> VLMRequest: shape validated, pixel budget checked from the image
     headers, then images decoded. ApiError (4xx) on bad input."""
     limits = limits or ServerLimits()
-    body = _validated_body(raw)
+    body = _validated_body(raw, limits)
     texts, urls = _parts(body)
     if len(urls) > limits.max_images:
         raise ApiError(400, f"{len(urls)} images in one request; at most {limits.max_images}")
@@ -243,8 +289,9 @@ def parse_chat_request(raw: Any, limits: ServerLimits | None = None) -> VLMReque
             raise ApiError(400, f"{CONTEXT_FIELD} must be an object", param=CONTEXT_FIELD)
         try:
             context = context_from_dict(extra)
-        except VLMError as exc:
-            raise ApiError(400, short_repr(str(exc), 200), param=CONTEXT_FIELD) from None
+        except ContextFieldError as exc:
+            param = f"{CONTEXT_FIELD}.{exc.field}"
+            raise ApiError(400, str(exc), param=param) from None
     return VLMRequest(prompt="\n".join(texts), images=images, context=context)
 
 
@@ -286,6 +333,8 @@ class VLMServer:
         self.busy_refusals = 0
         self.created = int(time.time())
         self._in_hand = 0
+        self._reading = 0
+        self._reading_bytes = 0
         self._backend_pool = ThreadPoolExecutor(1, thread_name_prefix="vlm-backend")
         self._decode_pool = ThreadPoolExecutor(
             self.limits.decode_workers, thread_name_prefix="vlm-decode"
@@ -353,23 +402,40 @@ class VLMServer:
         }
         return web.json_response({"object": "list", "data": [card]})
 
+    def _busy(self, what: str, close: bool = False) -> web.Response:
+        """503 with Retry-After: a budget is spent; the client may retry at once (`close`: the
+        body is left unread, so the connection cannot carry another request)."""
+        self.busy_refusals += 1
+        return ApiError(
+            503,
+            f"server busy ({what}); retry shortly",
+            "server_error",
+            code="server_busy",
+            close=close,
+        ).response(headers={"Retry-After": "1"})
+
     async def _chat(self, request: web.Request) -> web.Response:
         self._check_key(request)
+        self._check_declared_body(request)
+        if self._reading >= self.limits.max_reading:
+            return self._busy(f"{self.limits.max_reading} request bodies being read", close=True)
+        self._reading += 1
+        try:
+            body = await self._read_body(request)
+        finally:
+            self._reading -= 1
+        if body is None:
+            return self._busy(f"{self.limits.max_reading_bytes} body bytes being read", close=True)
         if self._in_hand >= self.limits.max_concurrent:
-            self.busy_refusals += 1
-            return ApiError(
-                503,
-                f"server busy ({self.limits.max_concurrent} requests in hand); retry shortly",
-                "server_error",
-                code="server_busy",
-            ).response(headers={"Retry-After": "1"})
+            return self._busy(f"{self.limits.max_concurrent} requests in hand")
         self._in_hand += 1
         try:
-            return await self._chat_in_hand(request)
+            return await self._chat_in_hand(body)
         finally:
             self._in_hand -= 1
 
-    async def _read_json(self, request: web.Request) -> Any:  # noqa: ANN401
+    def _check_declared_body(self, request: web.Request) -> None:
+        """Content-Type and a declared Content-Length, checked before any byte is read."""
         if request.content_type != "application/json":
             raise ApiError(
                 415,
@@ -382,21 +448,41 @@ class VLMServer:
                 f"request body of {length} bytes; at most {self.limits.max_body_bytes}",
                 code="body_too_large",
             )
+
+    async def _read_body(self, request: web.Request) -> bytearray | None:
+        """The whole body within `body_timeout_s` (408 and close otherwise) and the size cap
+        (413); None when the bytes being read by all requests would pass `max_reading_bytes`.
+        Only the bytes received count: a trickling client costs a connection, not memory."""
+        body = bytearray()
+        limit = self.limits.max_body_bytes
+
+        async def receive() -> bool:
+            while chunk := await request.content.readany():
+                if len(body) + len(chunk) > limit:
+                    raise ApiError(
+                        413, f"request body over {limit} bytes", code="body_too_large", close=True
+                    )
+                if self._reading_bytes + len(chunk) > self.limits.max_reading_bytes:
+                    return False
+                self._reading_bytes += len(chunk)
+                body.extend(chunk)
+            return True
+
         try:
-            raw = await asyncio.wait_for(request.read(), self.limits.body_timeout_s)
+            complete = await asyncio.wait_for(receive(), self.limits.body_timeout_s)
         except TimeoutError:  # a trickling client: answer, then close the connection
             raise ApiError(
                 408,
                 f"request body not received within {self.limits.body_timeout_s:g} s",
                 close=True,
             ) from None
-        try:
-            return json.loads(raw)
-        except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
-            raise ApiError(400, f"body is not JSON: {short_repr(str(exc))}") from None
+        finally:
+            self._reading_bytes -= len(body)
+        return body if complete else None
 
-    async def _chat_in_hand(self, request: web.Request) -> web.Response:
-        raw = await self._read_json(request)
+    async def _chat_in_hand(self, body: bytearray) -> web.Response:
+        loop = asyncio.get_running_loop()
+        raw = await loop.run_in_executor(self._decode_pool, parse_json_body, body, self.limits)
         fault = self.faults.pop()
         if fault is not None:
             kind, value = fault
@@ -413,7 +499,6 @@ class VLMServer:
                 f"`{self.model_name}`.",
                 code="model_not_found",
             )
-        loop = asyncio.get_running_loop()
         vlm_request = await loop.run_in_executor(
             self._decode_pool, parse_chat_request, raw, self.limits
         )

@@ -26,6 +26,7 @@ from vlm_testkit import RecordingBackend, blank_png, make_context, make_rgb, ope
 from objnav_mj.vlm import VLMError, VLMRequest, make_backend
 from objnav_mj.vlm.backends.prior import PriorBackend
 from objnav_mj.vlm.backends.uniform import UniformBackend
+from objnav_mj.vlm.context_io import context_to_dict
 from objnav_mj.vlm.server import ServerLimits, start_server
 
 MODEL = "uniform"
@@ -295,6 +296,143 @@ def test_non_loopback_bind_without_key_warns():
         proc.terminate()
         _, err = proc.communicate(timeout=10)
     assert "warning:" in err and "--api-key" in err
+
+
+# ---- budgets: context numbers, slow bodies, amplifying bodies --------------------------------
+
+
+def _context_body(**changes) -> dict:
+    ctx = context_to_dict(make_context(1))
+    for key, value in changes.items():
+        node, *path = key.split(".")
+        target = ctx
+        for part in [node, *path][:-1]:
+            target = target[int(part) if isinstance(target, list) else part]
+        last = [node, *path][-1]
+        target[int(last) if isinstance(target, list) else last] = value
+    return {**chat_body(model="m"), "objnav_context": ctx}
+
+
+@pytest.mark.parametrize(
+    "key,value",
+    [
+        ("cells_per_metre", 5e7),  # sized a ray array of 250 M cells: 4.7 GB, 19 s
+        ("cells_per_metre", float("inf")),
+        ("cells_per_metre", float("nan")),
+        ("cells_per_metre", 0),
+        ("agent_heading", float("inf")),
+        ("step", 10**12),
+        ("storey", 10**6),
+        ("agent_cell", [10**9, 0]),
+        ("detections.0.confidence", float("nan")),
+        ("detections.0.distance", float("-inf")),
+        ("detections.0.pixel_area", -1),
+        ("obstacle_map.shape", [100_000, 100_000]),
+        ("obstacle_map.shape", [120, 121]),
+        ("target", "x" * 1000),
+    ],
+)
+def test_every_context_number_is_bounded_and_named(fuzz_server, key, value):
+    before = _rss_mb()
+    t0 = time.perf_counter()
+    status, payload = post(fuzz_server, _context_body(**{key: value}))
+    assert_openai_error(payload, 400, status)
+    field = key.split(".")[0]
+    assert field in payload["error"]["message"] and field in payload["error"]["param"]
+    assert time.perf_counter() - t0 < 2.0 and _rss_mb() - before < 100
+    assert post(fuzz_server, _context_body())[0] == 200  # the unchanged context is served
+
+
+def _slow_senders(port: int, count: int) -> list[socket.socket]:
+    """Clients that declare a body and send one byte of it (then nothing, as at 1 byte/s)."""
+    socks = []
+    for _ in range(count):
+        s = socket.create_connection(("127.0.0.1", port), timeout=10)
+        s.sendall(
+            b"POST /v1/chat/completions HTTP/1.1\r\nHost: x\r\nContent-Type: application/json"
+            b"\r\nContent-Length: 5000\r\n\r\n{"
+        )
+        socks.append(s)
+    time.sleep(0.3)  # every one is now in the server, reading
+    return socks
+
+
+def test_clients_trickling_bodies_do_not_take_the_work_slots(serve):
+    server = serve()  # the defaults: 16 work slots, fewer than the 20 slow clients
+    socks = _slow_senders(server.port, 20)
+    try:
+        t0 = time.perf_counter()
+        with ThreadPoolExecutor(10) as pool:
+            results = list(pool.map(lambda _: post(server, chat_body(rgb_url()))[0], range(10)))
+        assert results == [200] * 10 and time.perf_counter() - t0 < 5.0
+    finally:
+        for s in socks:
+            s.close()
+
+
+def test_past_max_reading_a_request_gets_503_at_once(serve):
+    server = serve(limits=ServerLimits(max_reading=3))
+    socks = _slow_senders(server.port, 3)
+    try:
+        t0 = time.perf_counter()
+        status, payload = post(server, chat_body(rgb_url()))
+        assert_openai_error(payload, 503, status)
+        assert "being read" in payload["error"]["message"] and time.perf_counter() - t0 < 2.0
+    finally:
+        for s in socks:
+            s.close()
+    time.sleep(0.3)
+    assert post(server, chat_body(rgb_url()))[0] == 200
+
+
+def _tiny_messages_body(megabytes: float) -> bytes:
+    one = b'{"role":"user","content":"a"},'
+    count = int(megabytes * 1e6) // len(one)
+    return b'{"model":"uniform","messages":[' + one * count + b'{"role":"user","content":"a"}]}'
+
+
+def test_a_body_of_tiny_messages_is_refused_before_parsing(serve):
+    server = serve()
+    body = _tiny_messages_body(4.0)  # 130 k messages: parsed, 110 MB and 0.4 s each
+    before = _rss_mb()
+    stop = threading.Event()
+    health: list[float] = []
+
+    def poll() -> None:
+        while not stop.is_set():
+            t = time.perf_counter()
+            conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=10)
+            conn.request("GET", "/health")
+            assert conn.getresponse().status == 200
+            conn.close()
+            health.append(time.perf_counter() - t)
+
+    poller = threading.Thread(target=poll)
+    poller.start()
+    try:
+        with ThreadPoolExecutor(4) as pool:
+            results = list(pool.map(lambda _: post(server, body), range(4)))
+    finally:
+        stop.set()
+        poller.join()
+    for status, payload in results:
+        assert_openai_error(payload, 413, status)
+        assert payload["error"]["code"] == "too_many_items"
+    assert _rss_mb() - before < 150
+    assert health and max(health) < 1.0
+
+
+@pytest.mark.parametrize("what", ["messages", "parts"])
+def test_message_and_part_counts_are_capped(serve, what):
+    server = serve(limits=ServerLimits(max_messages=4, max_parts=4))
+    body = chat_body(rgb_url())
+    if what == "messages":
+        body["messages"] = body["messages"] * 5
+    else:
+        body["messages"][0]["content"] = body["messages"][0]["content"] * 3
+    status, payload = post(server, body)
+    assert_openai_error(payload, 400, status)
+    assert "at most 4" in payload["error"]["message"] and "messages" in payload["error"]["param"]
 
 
 # ---- fuzzing the request handling ----------------------------------------------------------
