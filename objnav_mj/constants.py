@@ -66,6 +66,10 @@ IMAGE_WIDTH = 640
 IMAGE_HEIGHT = 480
 """Pixels of the egocentric RGB-D frames."""
 
+MAX_IMAGE_SIDE = 4096
+"""Largest width or height of the egocentric frames a configuration may ask for (a frame and
+its buffers scale with width x height; the renderer's offscreen buffer is twice as wide)."""
+
 HFOV_DEG = 79.0
 """Horizontal field of view of the egocentric camera, degrees."""
 
@@ -76,6 +80,9 @@ scorer sizes its rays from it."""
 MAX_MAP_CELLS_PER_SIDE = 8192
 """Largest side of the agent's obstacle map in cells (map_size_m x cells_per_metre; the
 default is 1280) and of one `serve-vlm` accepts."""
+
+MAX_ACTION_HISTORY = 1000
+"""Most past actions the agent puts in a prompt or context, and `serve-vlm` accepts."""
 
 
 def vertical_fov(hfov: float, width: int, height: int) -> float:

@@ -10,6 +10,9 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from objnav_mj.constants import (
     AGENT_HEIGHT,
     AGENT_RADIUS,
+    MAX_ACTION_HISTORY,
+    MAX_CELLS_PER_METRE,
+    MAX_MAP_CELLS_PER_SIDE,
     MAX_STEP_UP,
     STOREY_HEIGHT,
     TARGET_CATEGORIES,
@@ -126,13 +129,13 @@ class AgentConfig(BaseModel):
     prompt_level: PromptLevel = "full"
     use_action_history: bool = True
     use_map_image: bool = True
-    action_history_len: int = Field(10, ge=0)
+    action_history_len: int = Field(10, ge=0, le=MAX_ACTION_HISTORY)
     # embodiment (docs/design.md, Constants)
     forward_step: float = Field(0.25, gt=0)
     turn_angle_deg: float = Field(30.0, gt=0, lt=180)
     agent_radius: float = Field(AGENT_RADIUS, gt=0)
     # obstacle map
-    cells_per_metre: float = Field(20.0, gt=0)
+    cells_per_metre: float = Field(20.0, gt=0, le=MAX_CELLS_PER_METRE)
     map_size_m: float = Field(64.0, gt=4)
     obstacle_min_height: float = Field(0.15, ge=0)
     obstacle_max_height: float = Field(AGENT_HEIGHT, gt=0)
@@ -436,6 +439,12 @@ class AgentConfig(BaseModel):
             )
         if self.plan_cell_m < 1.0 / self.cells_per_metre:
             raise ValueError("plan_cell_m must be at least one map cell")
+        side = math.ceil(self.map_size_m * self.cells_per_metre)
+        if side > MAX_MAP_CELLS_PER_SIDE:
+            raise ValueError(
+                f"map_size_m x cells_per_metre = {side} cells per side; at most "
+                f"{MAX_MAP_CELLS_PER_SIDE} (the map is allocated whole)"
+            )
         return self
 
     @property

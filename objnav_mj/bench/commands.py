@@ -12,7 +12,7 @@ from typing import Any
 
 import click
 
-from objnav_mj.cli_support import fail, one_line
+from objnav_mj.cli_support import fail, one_line, output_path
 from objnav_mj.errors import ObjnavError
 from objnav_mj.variants import AGENT_CHOICES, VLM_BACKENDS, lookup_agent
 
@@ -117,6 +117,7 @@ def _run_options(fn: Any) -> Any:  # noqa: ANN401 - click decorator plumbing
     "--out",
     type=click.Path(path_type=Path),
     default=None,
+    callback=output_path,
     help="Run directory (default runs/<split or episode file>-<agent>[-<vlm>]).",
 )
 @click.option(
@@ -193,7 +194,13 @@ def _episode_set(doc: dict[str, Any]) -> str:
 
 @click.command("report")
 @click.argument("run_dir", type=click.Path(path_type=Path))
-@click.option("--out", type=click.Path(path_type=Path), default=None, help="Default DIR/report.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    default=None,
+    callback=output_path,
+    help="Default DIR/report.",
+)
 @click.option("--html", is_flag=True, help="Also write a static HTML report (visualisation).")
 @click.option("--timestamp", is_flag=True, help=TIMESTAMP_HELP)
 def report(run_dir: Path, out: Path | None, html: bool, timestamp: bool) -> None:
@@ -257,7 +264,13 @@ def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
 @click.command("compare")
 @click.argument("run_dirs", nargs=-1, required=True, type=click.Path(path_type=Path))
 @click.option("--labels", default=None, help="Comma-separated row names (default: run names).")
-@click.option("--out", type=click.Path(path_type=Path), default=None, help="Write tables here.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    default=None,
+    callback=output_path,
+    help="Write tables here.",
+)
 @click.option("--title", default="comparison", help="Heading of the written summary.md.")
 @click.option("--html", is_flag=True, help="Also write a static HTML comparison.")
 @click.option("--timestamp", is_flag=True, help=TIMESTAMP_HELP)
@@ -303,7 +316,13 @@ def compare(
 
 @click.command("ablate")
 @click.option("--preset", default="paper", help="Preset name in configs/presets/ or a YAML path.")
-@click.option("--out", type=click.Path(path_type=Path), required=True, help="One subdir per run.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    required=True,
+    callback=output_path,
+    help="One subdir per run.",
+)
 @click.option("--only", default=None, help="Comma-separated subset of the preset's runs.")
 @_run_options
 def ablate(

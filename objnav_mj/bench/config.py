@@ -5,12 +5,17 @@ Precedence, lowest first: field defaults < `--config FILE.yaml` < command-line f
 `ConfigError` whose one-line message names the key (and the file, for YAML), with the value cut
 to a short prefix. A config file is untrusted: files over `MAX_CONFIG_BYTES` and documents whose
 YAML aliases expand past `MAX_CONFIG_NODES` nodes (a "billion laughs" bomb) are refused before
-anything is built from them.
+anything is built from them. Numbers are bounded before a run touches a file or lock: an
+integer must be written in decimal (hex, octal, sexagesimal and 5000-digit ones stay text, which
+an integer field refuses naming the key) and fit in 64 bits, a float must be finite
+(`check_scalars`), and every integer that sizes memory or work has an upper bound in its field.
 """
 
 from __future__ import annotations
 
+import math
 import os
+import re
 from pathlib import Path
 from typing import Any, Literal
 
@@ -43,6 +48,12 @@ MAX_CONFIG_BYTES = 1024 * 1024
 """Largest config file read (real ones are a few hundred bytes)."""
 MAX_CONFIG_NODES = 100_000
 """Most YAML nodes a config may expand to, aliases counted at every use."""
+MAX_CONFIG_INT = 2**63 - 1
+"""Largest |integer| a config holds (a seed, a count): what a 64-bit field stores."""
+MAX_WORKERS = 1024
+"""Most worker processes a run may ask for."""
+_DECIMAL_INT = re.compile(r"[-+]?(0|[1-9][0-9]{0,18})")
+"""The integers a config reads as numbers: decimal, at most 19 digits."""
 
 
 class ConfigError(ObjnavError, ValueError):
@@ -67,7 +78,10 @@ class RunConfig(BaseModel):
     scenes_root: str | None = Field(None, description="root scene_id is relative to")
     max_episodes: int | None = Field(None, ge=1, description="first K episodes (file order)")
     workers: int | None = Field(
-        None, ge=1, description="worker processes; default: the CPUs this process may use"
+        None,
+        ge=1,
+        le=MAX_WORKERS,
+        description="worker processes; default: the CPUs this process may use",
     )
     executor: Executor = "process"
     ray_address: str | None = None
@@ -162,12 +176,47 @@ SECRET_FIELDS: tuple[tuple[str, str], ...] = (("vlm", "api_key"),)
 """Never written to config.yaml, never compared."""
 
 
+class _ConfigLoader(yaml.SafeLoader):
+    """safe_load's loader, except that only plain decimal integers of at most 19 digits become
+    ints; any other YAML 1.1 integer (hex, octal `010` = 8, sexagesimal `1:30` = 90, 5000
+    digits, which raise inside the constructor) stays the text written, so a string field
+    keeps it and an integer field refuses it naming the key."""
+
+    def construct_decimal_int(self, node: yaml.ScalarNode) -> int | str:
+        """int for a plain decimal, else the scalar's text."""
+        text = str(self.construct_scalar(node))
+        return int(text) if _DECIMAL_INT.fullmatch(text) else text
+
+
+_ConfigLoader.add_constructor("tag:yaml.org,2002:int", _ConfigLoader.construct_decimal_int)
+
+
+def check_scalars(data: Any, where: str = "", path: str = "") -> None:  # noqa: ANN401
+    """ConfigError naming the key of the first integer outside +-MAX_CONFIG_INT or float that
+    is not finite, anywhere in a (validated, dumped) config."""
+    if isinstance(data, dict):
+        for key, value in data.items():
+            check_scalars(value, where, f"{path}.{key}" if path else str(key))
+    elif isinstance(data, list | tuple):
+        for k, value in enumerate(data):
+            check_scalars(value, where, f"{path}.{k}" if path else str(k))
+    elif isinstance(data, int) and not isinstance(data, bool) and abs(data) > MAX_CONFIG_INT:
+        raise ConfigError(
+            f"{where}config key {path!r}: {short_repr(data)} is out of range (|value| at most "
+            f"{MAX_CONFIG_INT})"
+        )
+    elif isinstance(data, float) and not math.isfinite(data):
+        raise ConfigError(f"{where}config key {path!r}: {data} is not a finite number")
+
+
 def validate_run_config(raw: dict[str, Any], where: str = "") -> RunConfig:
     """Build a RunConfig from a plain mapping, with a one-line error naming the key."""
     try:
-        return RunConfig.model_validate(raw)
+        config = RunConfig.model_validate(raw)
     except ValidationError as exc:
         raise ConfigError(format_validation_error(exc, where, "config key")) from None
+    check_scalars(config.model_dump(), where)
+    return config
 
 
 def _expanded_nodes(root: yaml.Node, limit: int) -> int:
@@ -203,7 +252,7 @@ def load_yaml_text(text: str, where: str) -> Any:  # noqa: ANN401 - any YAML doc
     """safe_load with the alias-expansion bound; ConfigError (naming `where`) on any error."""
     loader: yaml.SafeLoader | None = None
     try:
-        loader = yaml.SafeLoader(text)  # its reader already refuses non-printable characters
+        loader = _ConfigLoader(text)  # its reader already refuses non-printable characters
         node = loader.get_single_node()
         if node is None:
             return None

@@ -50,13 +50,15 @@ class RunDirError(ObjnavError, ValueError):
     """The output directory belongs to a different configuration or is unreadable."""
 
 
-def _git_commit() -> str:
-    """HEAD of the source checkout, '+dirty' when objnav_mj/ has local changes; 'unknown'."""
+def _git_commit(repo: Path | None = None) -> str:
+    """HEAD of the source checkout, '+dirty' when objnav_mj/ has local changes; 'unknown'.
+    Read-only: `--no-optional-locks` keeps `status` from taking `.git/index.lock` to refresh
+    the index, so a run never collides with git commands in the same checkout."""
     import subprocess
 
     from objnav_mj.paths import PACKAGE_DIR
 
-    repo = PACKAGE_DIR.parent
+    repo = PACKAGE_DIR.parent if repo is None else repo
     try:
         head = subprocess.run(
             ["git", "-C", str(repo), "rev-parse", "HEAD"],
@@ -66,7 +68,16 @@ def _git_commit() -> str:
             check=True,
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "-C", str(repo), "status", "--porcelain", "--", "objnav_mj"],
+            [
+                "git",
+                "--no-optional-locks",
+                "-C",
+                str(repo),
+                "status",
+                "--porcelain",
+                "--",
+                "objnav_mj",
+            ],
             capture_output=True,
             text=True,
             timeout=5,

@@ -12,8 +12,10 @@ import click
 
 def input_error(message: str) -> click.ClickException:
     """A one-line `Error: ...` with exit code 2 (bad input), as the other commands give."""
+    from objnav_mj.cli_support import EXIT_USAGE
+
     exc = click.ClickException(message)
-    exc.exit_code = 2
+    exc.exit_code = EXIT_USAGE
     return exc
 
 
@@ -69,18 +71,20 @@ def generate_scenes(seeds_text: str, out_dir: Path, generator_version: int) -> N
 @click.option("--quiet", is_flag=True, help="Only print problems and the summary.")
 def validate(path: Path, quiet: bool) -> None:
     """Check every scene in PATH (a directory or one .xml): compiles, connected, reachable,
-    no interpenetration; exits non-zero naming the file and the object ids of any problem."""
+    no interpenetration; exits 2 (bad input, as every command) naming the file and the object
+    ids of any problem."""
+    from objnav_mj.cli_support import EXIT_USAGE
     from objnav_mj.scenes.metadata import SceneFileError
     from objnav_mj.scenes.validate import validate_dir, validate_scene
 
     try:
         reports = [validate_scene(path)] if path.is_file() else validate_dir(path)
     except SceneFileError as exc:
-        raise click.ClickException(str(exc)) from exc
+        raise input_error(str(exc)) from None
     bad = print_reports(reports, quiet)
     click.echo(f"{len(reports) - bad}/{len(reports)} scenes valid")
     if bad:
-        raise SystemExit(1)
+        raise SystemExit(EXIT_USAGE)
 
 
 def print_reports(reports: list, quiet: bool = False) -> int:
@@ -165,4 +169,4 @@ def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
             ego_png = out_png.with_name(out_png.stem + "_ego.png")
             click.echo(f"wrote {render_ego_views(xml_path, ego_png, per_room)}")
     except (SceneFileError, GLBackendError) as exc:
-        raise click.ClickException(str(exc)) from exc
+        raise input_error(str(exc)) from None

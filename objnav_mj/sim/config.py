@@ -14,12 +14,16 @@ from objnav_mj.constants import (
     HFOV_DEG,
     IMAGE_HEIGHT,
     IMAGE_WIDTH,
+    MAX_IMAGE_SIDE,
     TARGET_CATEGORIES,
     vertical_fov,
 )
 from objnav_mj.errors import ObjnavError
 from objnav_mj.sim.reward import RewardConfig
 from objnav_mj.types import CameraIntrinsics
+
+MAX_EPISODE_STEPS = 100_000
+"""Most steps an episode may be given (every step is recorded; ObjectNav's budget is 500)."""
 
 
 class SimConfigError(ObjnavError, ValueError):
@@ -32,8 +36,8 @@ class SimConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     # sensors
-    width: int = Field(IMAGE_WIDTH, gt=0)
-    height: int = Field(IMAGE_HEIGHT, gt=0)
+    width: int = Field(IMAGE_WIDTH, gt=0, le=MAX_IMAGE_SIDE)
+    height: int = Field(IMAGE_HEIGHT, gt=0, le=MAX_IMAGE_SIDE)
     hfov_deg: float = Field(HFOV_DEG, gt=0.0, lt=180.0)
     min_depth: float = Field(0.5, ge=0.0)
     max_depth: float = Field(5.0, gt=0.0)
@@ -65,7 +69,7 @@ class SimConfig(BaseModel):
     look_angle_deg: float = Field(30.0, gt=0.0, lt=90.0)
     max_pitch_deg: float = Field(60.0, ge=0.0, lt=90.0, description="camera tilt limit")
     # task
-    max_steps: int = Field(500, gt=0)
+    max_steps: int = Field(500, gt=0, le=MAX_EPISODE_STEPS)
     success_distance: float = Field(0.1, gt=0.0)
     view_point_radius: float = Field(1.0, gt=0.0)
     view_point_spacing: float = Field(0.1, gt=0.0)

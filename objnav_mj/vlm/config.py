@@ -30,7 +30,7 @@ class VLMConfig(BaseModel):
     deadline_s: float = Field(
         90.0, gt=0, description="one call in total, retries and backoff included"
     )
-    max_retries: int = Field(2, ge=0)
+    max_retries: int = Field(2, ge=0, le=100)
     retry_backoff_s: float = Field(0.5, ge=0)
     seed: int = 0
     max_tokens: int = Field(512, ge=1)

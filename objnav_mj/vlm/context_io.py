@@ -19,7 +19,7 @@ from typing import Annotated, Any
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from objnav_mj.constants import MAX_CELLS_PER_METRE, MAX_MAP_CELLS_PER_SIDE
+from objnav_mj.constants import MAX_ACTION_HISTORY, MAX_CELLS_PER_METRE, MAX_MAP_CELLS_PER_SIDE
 from objnav_mj.errors import format_validation_error, validation_error_field
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError
 
@@ -27,8 +27,6 @@ CONTEXT_FIELD = "objnav_context"
 
 MAX_DETECTIONS = 256
 """Detections in one context (the agent sends at most a few dozen)."""
-MAX_HISTORY = 1000
-"""Actions in one context's history (the agent sends `action_history_len`, 10 by default)."""
 MAX_CELL_INDEX = 10**6
 """Largest |row| or |col| of the agent cell."""
 
@@ -75,7 +73,7 @@ class ContextIn(_In):
     agent_cell: tuple[Cell, Cell] | None = None
     agent_heading: float = Field(0.0, ge=-1e4, le=1e4)
     cells_per_metre: float = Field(20.0, gt=0.0, le=MAX_CELLS_PER_METRE)
-    action_history: list[Name] = Field(default_factory=list, max_length=MAX_HISTORY)
+    action_history: list[Name] = Field(default_factory=list, max_length=MAX_ACTION_HISTORY)
     step: int = Field(0, ge=0, le=10**9)
     storey: int | None = Field(None, ge=-1000, le=1000)
 

@@ -114,7 +114,7 @@ def test_unreachable_object_is_an_error(scene_dir):
 def test_validate_command_names_errors_and_warnings(scene_dir):
     edit(scene_dir, 'name="obj1_chair_mesh"', 'name="obj_chair_seat"')
     res = CliRunner().invoke(main, ["validate", str(scene_dir)])
-    assert res.exit_code == 1
+    assert res.exit_code == 2
     assert "FAIL" in res.stderr and "obj_chair_seat" in res.stderr
     assert "WARN" in res.stderr and "0/1 scenes valid" in res.stdout
 

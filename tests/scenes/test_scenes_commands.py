@@ -50,7 +50,7 @@ def test_validate_fails_naming_file(tmp_path: Path, house_dir: Path) -> None:
     xml = tmp_path / "house_0.xml"
     xml.write_text(xml.read_text()[:3000])
     res = CliRunner().invoke(main, ["validate", str(tmp_path)])
-    assert res.exit_code == 1
+    assert res.exit_code == 2
     assert "house_0.xml" in res.output and "0/1 scenes valid" in res.output
     assert "Traceback" not in res.output
 
@@ -59,7 +59,8 @@ def test_show_scene_bad_file(tmp_path: Path) -> None:
     bad = tmp_path / "house_9.xml"
     bad.write_text("<mujoco><worldbody>")
     res = CliRunner().invoke(main, ["show", "scene", str(bad), "--out", str(tmp_path / "x.png")])
-    assert res.exit_code != 0 and "house_9.xml" in res.output
+    assert res.exit_code == 2 and "house_9.xml" in res.output
+    assert len(res.output.strip().splitlines()) == 1 and "Traceback" not in res.output
     assert not isinstance(res.exception, ValueError)
 
 
