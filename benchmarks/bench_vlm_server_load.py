@@ -6,11 +6,16 @@
 3. 300 slow connections (headers never finished): how many the server closed, its threads;
 4. a second `run` on a directory being written: its exit code, the first run's records;
 5. `run --workers 2` killed with SIGKILL: workers alive 10 s later;
-6. the 400-byte YAML alias bomb as --config: exit code, seconds, peak RSS.
+6. the 400-byte YAML alias bomb as --config: exit code, seconds, peak RSS;
+7. a 400-byte request whose objnav_context has cells_per_metre 5e7: status, time, peak RSS;
+8. 20 clients trickling their bodies (one byte, then silence) and 10 legitimate requests:
+   how many of the 10 were served, how long they took;
+9. eight concurrent 15 MB bodies of tiny messages: statuses, server peak RSS, the slowest
+   /health answer meanwhile.
 
     python benchmarks/bench_vlm_server_load.py [--only 1,2,3] [--baseline-root DIR]
 
---baseline-root runs items 1-3 against another checkout's serve-vlm too (e.g. the commit
+--baseline-root runs items 1-3 and 7-9 against another checkout's serve-vlm too (e.g. the commit
 before the hardening, exported with `git archive`), so before/after come from one machine.
 """
 
@@ -230,6 +235,110 @@ def slow_connections(root: Path, n: int = 300, wait_s: float = 17.0) -> str:
     )
 
 
+def context_amplification(root: Path) -> str:
+    ctx = {"target": "bed", "cells_per_metre": 5e7, "agent_cell": [0, 0]}
+    ctx["obstacle_map"] = {"shape": [1, 1], "data": base64.b64encode(b"\x01").decode()}
+    msg = {"model": "prior-cooccurrence-v1", "messages": [{"role": "user", "content": "x"}]}
+    body = json.dumps({**msg, "objnav_context": ctx}).encode()
+    served = Served(root)
+    try:
+        rest = _status_kb(served.proc.pid, "VmRSS") / 1024
+        t0 = time.perf_counter()
+        status = _post(served.port, body)
+        elapsed = time.perf_counter() - t0
+        peak = _status_kb(served.proc.pid, "VmHWM") / 1024
+    finally:
+        served.close()
+    return (
+        f"{len(body)}-byte request, objnav_context.cells_per_metre 5e7: HTTP {status} in "
+        f"{elapsed:.2f} s; server RSS {rest:.0f} MB at rest, peak {peak:.0f} MB"
+    )
+
+
+def slow_bodies(root: Path, slow: int = 20, legit: int = 10) -> str:
+    body = _body([])
+    served = Served(root)
+    socks = []
+    try:
+        for _ in range(slow):
+            s = socket.create_connection(("127.0.0.1", served.port), timeout=2)
+            s.sendall(
+                b"POST /v1/chat/completions HTTP/1.1\r\nHost: x\r\n"
+                b"Content-Type: application/json\r\nContent-Length: 5000\r\n\r\n{"
+            )
+            socks.append(s)
+        time.sleep(1.0)
+        results: list[str] = []
+        threads = [
+            threading.Thread(target=lambda: results.append(_post(served.port, body, 10.0)))
+            for _ in range(legit)
+        ]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        elapsed = time.perf_counter() - t0
+    finally:
+        for s in socks:
+            s.close()
+        served.close()
+    counts = dict(sorted(Counter(results).items()))
+    return (
+        f"{slow} clients trickling bodies + {legit} legitimate requests: {counts} in "
+        f"{elapsed:.2f} s"
+    )
+
+
+def tiny_messages(root: Path, n: int = 8, mb: int = 15) -> str:
+    one = b'{"role":"user","content":"a"},'
+    body = (
+        b'{"model":"prior-cooccurrence-v1","messages":['
+        + one * (mb * 1_000_000 // len(one))
+        + b'{"role":"user","content":"a"}]}'
+    )
+    served = Served(root)
+    health: list[float] = []
+    stop = threading.Event()
+
+    def poll() -> None:
+        while not stop.is_set():
+            t = time.perf_counter()
+            conn = http.client.HTTPConnection("127.0.0.1", served.port, timeout=60)
+            conn.request("GET", "/health")
+            conn.getresponse().read()
+            conn.close()
+            health.append(time.perf_counter() - t)
+            time.sleep(0.02)
+
+    try:
+        results: list[str] = []
+        threads = [
+            threading.Thread(target=lambda: results.append(_post(served.port, body)))
+            for _ in range(n)
+        ]
+        poller = threading.Thread(target=poll)
+        poller.start()
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        elapsed = time.perf_counter() - t0
+        stop.set()
+        poller.join()
+        peak = _status_kb(served.proc.pid, "VmHWM") / 1024
+    finally:
+        stop.set()
+        served.close()
+    counts = dict(sorted(Counter(results).items()))
+    return (
+        f"{n} concurrent {len(body) / 1e6:.0f} MB bodies of tiny messages: {counts} in "
+        f"{elapsed:.2f} s; server peak RSS {peak:.0f} MB; slowest /health meanwhile "
+        f"{max(health, default=float('nan')):.2f} s"
+    )
+
+
 def _run_cmd(out: Path, workers: int, max_steps: int) -> list[str]:
     """`run` of the random agent on mini_v1 at 160x120 (cheap), into `out`."""
     return [
@@ -372,6 +481,9 @@ def main() -> None:
                 (2, pixel_bomb),
                 (2, big_bodies),
                 (3, slow_connections),
+                (7, context_amplification),
+                (8, slow_bodies),
+                (9, tiny_messages),
             )
             for k, fn in probes:
                 if k in only:
