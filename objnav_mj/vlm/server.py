@@ -476,6 +476,9 @@ class VLMServer:
                 f"request body not received within {self.limits.body_timeout_s:g} s",
                 close=True,
             ) from None
+        except (ConnectionError, HttpProcessingError) as exc:  # the client left mid-body
+            logger.debug("body not received: %s", short_repr(str(exc), 120))
+            raise ApiError(400, "connection lost while reading the body", close=True) from None
         finally:
             self._reading_bytes -= len(body)
         return body if complete else None

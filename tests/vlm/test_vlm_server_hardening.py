@@ -357,7 +357,7 @@ def _slow_senders(port: int, count: int) -> list[socket.socket]:
     return socks
 
 
-def test_clients_trickling_bodies_do_not_take_the_work_slots(serve):
+def test_clients_trickling_bodies_do_not_take_the_work_slots(serve, caplog):
     server = serve()  # the defaults: 16 work slots, fewer than the 20 slow clients
     socks = _slow_senders(server.port, 20)
     try:
@@ -368,6 +368,17 @@ def test_clients_trickling_bodies_do_not_take_the_work_slots(serve):
     finally:
         for s in socks:
             s.close()
+    time.sleep(0.3)  # the slow clients left mid-body: quietly, their budget given back
+    assert not [r for r in caplog.records if r.levelname == "ERROR"]
+    assert (server.server._reading, server.server._reading_bytes) == (0, 0)
+
+
+def test_past_max_reading_bytes_a_request_gets_503(serve):
+    server = serve(limits=ServerLimits(max_reading_bytes=2000))
+    status, payload = post(server, chat_body(png_url(bytes(3000))))  # about 4 kB
+    assert_openai_error(payload, 503, status)
+    assert "body bytes being read" in payload["error"]["message"]
+    assert post(server, chat_body())[0] == 200
 
 
 def test_past_max_reading_a_request_gets_503_at_once(serve):
