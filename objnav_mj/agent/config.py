@@ -236,7 +236,7 @@ class AgentConfig(BaseModel):
         0.5, ge=0, le=1, description="share of matching points that makes a contradiction"
     )
     object_max_points: int = Field(
-        400, ge=1, description="points kept per detection (subsampled evenly)"
+        400, ge=1, le=100_000, description="points kept per detection (subsampled evenly)"
     )
     near_object_min_mask_fraction: float = Field(
         0.15,

@@ -154,7 +154,13 @@ def scene_metadata(xml_path: Path, out: Path | None, force: bool) -> None:
 @click.option(
     "--ego", is_flag=True, help="Also render egocentric 640x480 views per room into <out>_ego.png."
 )
-@click.option("--per-room", default=2, show_default=True, help="Egocentric views per room.")
+@click.option(
+    "--per-room",
+    type=click.IntRange(1, 64),
+    default=2,
+    show_default=True,
+    help="Egocentric views per room.",
+)
 def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
     """Draw a scene from above with room types and object categories labelled."""
     from objnav_mj.gl import GLBackendError, select_gl_backend

@@ -33,7 +33,7 @@ class VLMConfig(BaseModel):
     max_retries: int = Field(2, ge=0, le=100)
     retry_backoff_s: float = Field(0.5, ge=0)
     seed: int = 0
-    max_tokens: int = Field(512, ge=1)
+    max_tokens: int = Field(512, ge=1, le=65_536)
     temperature: float = Field(0.0, ge=0)
     combine_images: bool = False
     image_format: Literal["png", "jpeg"] = "png"
