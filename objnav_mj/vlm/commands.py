@@ -45,7 +45,7 @@ from objnav_mj.vlm.server_limits import ServerLimits
     type=click.IntRange(1),
     default=ServerLimits.max_concurrent,
     show_default=True,
-    help="Requests in hand at once; more are answered 503 with Retry-After.",
+    help="Requests in work at once (bodies fully read); more are answered 503 with Retry-After.",
 )
 @click.option(
     "--fail-status", type=int, default=None, help="Testing: answer this HTTP status instead."
