@@ -28,6 +28,7 @@ from pydantic import (
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.bench.failures import FailureConfig
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
+from objnav_mj.safe_io import read_regular
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.variants import AGENT_VARIANTS
 from objnav_mj.vlm.config import VLMConfig
@@ -227,16 +228,12 @@ def load_yaml_text(text: str, where: str) -> Any:  # noqa: ANN401 - any YAML doc
             loader.dispose()
 
 
-def load_yaml_mapping(path: Path) -> dict[str, Any]:
-    """Read a YAML mapping, naming the file on any error (size, encoding, syntax, aliases)."""
+def load_yaml_mapping(path: Path, follow_symlinks: bool = True) -> dict[str, Any]:
+    """Read a YAML mapping, naming the file on any error (not a regular file, size, encoding,
+    syntax, aliases): the one YAML loader of untrusted files (`--config`, a run directory's
+    config.yaml, sim configs); `follow_symlinks=False` for files inside a run directory."""
     path = Path(path)
-    try:
-        with path.open("rb") as fh:
-            data = fh.read(MAX_CONFIG_BYTES + 1)
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read config: {exc.strerror}") from None
-    if len(data) > MAX_CONFIG_BYTES:
-        raise ConfigError(f"{path}: config file larger than {MAX_CONFIG_BYTES} bytes; refusing it")
+    data = read_regular(path, MAX_CONFIG_BYTES, ConfigError, "config file", follow_symlinks)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:

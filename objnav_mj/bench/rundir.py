@@ -8,6 +8,11 @@ directory never mixes results of two setups. Version differences are only logged
 While a run writes to a directory it holds an exclusive lock on `DIR/.lock` (`flock`, released
 by the kernel when the process dies, so a killed run never leaves a stale lock): a second run
 on the same directory is refused with a one-line message instead of appending duplicates.
+
+Nothing in a run directory is followed out of it: `config.yaml`, `episodes.jsonl`, `.lock`,
+`steps/`, `report/` and `viz/` must be what they claim (a regular file or a real directory, never
+a symlink), checked before anything is written; config.yaml is read through the same bounded
+YAML loader as `--config`.
 """
 
 from __future__ import annotations
@@ -30,17 +35,30 @@ from objnav_mj.bench.config import (
     RunConfig,
     diff_dicts,
     identity_dict,
+    load_yaml_mapping,
     resolved_dict,
 )
-from objnav_mj.bench.records import atomic_write
+from objnav_mj.bench.records import RECORDS_FILE, STEPS_DIR, atomic_write
 from objnav_mj.episodes.splits import resolve_scene_path, sha256_file
 from objnav_mj.errors import ObjnavError, format_validation_error
+from objnav_mj.safe_io import lstat_kind, open_regular
 
 log = logging.getLogger(__name__)
 
 CONFIG_FILE = "config.yaml"
 LOCK_FILE = ".lock"
+REPORT_DIR = "report"
+VIZ_DIR = "viz"
 _IGNORED_IN_EMPTY = frozenset({".gitkeep", LOCK_FILE})
+_ENTRIES: dict[str, str] = {
+    CONFIG_FILE: "file",
+    LOCK_FILE: "file",
+    RECORDS_FILE: "file",
+    STEPS_DIR: "dir",
+    REPORT_DIR: "dir",
+    VIZ_DIR: "dir",
+}
+"""What each name a run writes in its directory must be when present."""
 _HELD: dict[Path, int] = {}
 """Run directories this process has locked -> the lock file's descriptor."""
 _PACKAGES = ("objnav-mj", "mujoco", "numpy", "scipy", "pydantic", "opencv-python-headless")
@@ -156,19 +174,31 @@ def config_document(
     }
 
 
+def check_entries(run_dir: Path) -> None:
+    """Refuse (RunDirError) a run directory whose own names are symlinks or of the wrong kind
+    (`steps` a file, `episodes.jsonl` a FIFO, ...): nothing is read or written through them."""
+    for name, want in _ENTRIES.items():
+        kind = lstat_kind(Path(run_dir) / name)
+        if kind == "symlink":
+            raise RunDirError(
+                f"{Path(run_dir) / name} is a symlink; a run directory's files are never "
+                "followed out of it (use another --out)"
+            )
+        if kind not in (None, want):
+            shown = "a directory" if want == "dir" else "a regular file"
+            raise RunDirError(f"{Path(run_dir) / name} is not {shown}; use another --out")
+
+
 def read_config_document(run_dir: Path) -> dict[str, Any]:
-    """Parsed config.yaml of a run directory."""
+    """Parsed config.yaml of a run directory (bounded like `--config`, never a symlink)."""
     path = Path(run_dir) / CONFIG_FILE
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise RunDirError(f"{path}: cannot read: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise RunDirError(f"{path}: not a text file (not UTF-8)") from None
-    except yaml.YAMLError as exc:
-        raise RunDirError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
-    if not isinstance(doc, dict) or "config" not in doc:
+    check_entries(run_dir)
+    doc = load_yaml_mapping(path, follow_symlinks=False)
+    if not isinstance(doc.get("config"), dict):
         raise RunDirError(f"{path}: not an objnav-bench run config (no 'config' section)")
+    for key in ("data", "software"):
+        if not isinstance(doc.get(key, {}), dict):
+            raise RunDirError(f"{path}: section {key!r} must be a mapping")
     return doc
 
 
@@ -242,10 +272,7 @@ def lock_run_dir(run_dir: Path) -> None:
     key = run_dir.resolve()
     if key in _HELD:
         return
-    try:
-        fd = os.open(run_dir / LOCK_FILE, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o666)
-    except OSError as exc:
-        raise RunDirError(f"{run_dir}: cannot create {LOCK_FILE}: {exc.strerror}") from None
+    fd = open_regular(run_dir / LOCK_FILE, RunDirError, "lock file", False, os.O_RDWR | os.O_CREAT)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
@@ -283,13 +310,18 @@ def prepare_run_dir(
     resuming. The lock stays held (see `release_run_dir`); on any refusal it is released."""
     run_dir = Path(run_dir)
     path = run_dir / CONFIG_FILE
-    if not path.exists() and run_dir.is_dir():
-        if any(p.name not in _IGNORED_IN_EMPTY for p in run_dir.iterdir()):
+    if run_dir.is_dir():
+        check_entries(run_dir)
+    if lstat_kind(path) is None and run_dir.is_dir():
+        if any(
+            p.name not in _IGNORED_IN_EMPTY or lstat_kind(p) != "file" for p in run_dir.iterdir()
+        ):
             raise RunDirError(f"{run_dir} is not empty and has no {CONFIG_FILE}; use another --out")
     _make_dir(run_dir)
     lock_run_dir(run_dir)
     try:
-        if path.exists():  # also when another run created it while we waited for the lock
+        check_entries(run_dir)  # again under the lock: another process may have planted a link
+        if lstat_kind(path) is not None:  # also when another run created it meanwhile
             check_compatible(run_dir, config, episodes_file, scenes_digest)
             return True
         text = yaml.safe_dump(
@@ -310,6 +342,7 @@ __all__ = [
     "ConfigError",
     "RunDirError",
     "check_compatible",
+    "check_entries",
     "load_run_config",
     "lock_run_dir",
     "prepare_run_dir",

@@ -113,9 +113,7 @@ def load_split_episodes(config: RunConfig) -> list[Any]:
         )
     if not scenes_root.is_dir():
         raise ConfigError(f"scenes_root {str(scenes_root)!r} is not a directory")
-    episodes = load_episodes(episodes_file)
-    if config.max_episodes is not None:
-        episodes = episodes[: config.max_episodes]
+    episodes = load_episodes(episodes_file, config.max_episodes)
     missing = sorted(
         {e.scene_id for e in episodes if not resolve_scene_path(scenes_root, e.scene_id).exists()}
     )

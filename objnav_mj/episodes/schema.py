@@ -14,7 +14,11 @@ and category and attached to every episode on load; an episode may instead carry
 Everything in an episode file is untrusted: an `episode_id` becomes a file name under the run
 directory (`steps/<episode_id>.json.gz`) and a `scene_id` a path under the scenes root, so both
 are checked where they are parsed (a plain file name; a relative path of plain names, no `..`),
-and every coordinate must be finite (NaN would otherwise fail mid-run).
+and every coordinate must be finite (NaN would otherwise fail mid-run). The file is read through
+`objnav_mj.safe_io` (a regular file, at most `MAX_EPISODE_FILE_BYTES` compressed and
+decompressed, at most `MAX_EPISODES` episodes); a shared goal list is validated once and the
+same `Goal` objects are attached to every episode that uses it, and with `max_episodes` only the
+first K episodes are validated.
 """
 
 from __future__ import annotations
@@ -27,9 +31,10 @@ import re
 from pathlib import Path, PurePosixPath
 from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, field_validator
 
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
+from objnav_mj.safe_io import parse_json, read_regular
 
 SCHEMA_VERSION = 1
 _DECIMALS = 4
@@ -39,7 +44,14 @@ PLAIN_NAME = re.compile(rf"[A-Za-z0-9_][A-Za-z0-9_.-]{{0,{MAX_ID_CHARS - 1}}}")
 """A plain file name: no separator, no leading dot (hidden and temporary files start with one),
 so it can be neither `.` nor `..`."""
 
+MAX_EPISODE_FILE_BYTES = 32 * 1024 * 1024
+"""Largest episode file, compressed and decompressed (the largest shipped one, `test`, is 6.5 MB
+of JSON): parsing is bounded before anything is built from the file."""
+MAX_EPISODES = 100_000
+"""Most episodes one file may hold (the shipped splits hold at most 1100)."""
+
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+"""A float that must be finite: every number read from an episode or scene file is one."""
 Vec3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
 
@@ -156,23 +168,48 @@ def _check_consistency(path: Path, ep: Episode) -> None:
         raise _fail(path, ep.episode_id, "info.geodesic_distance", f"{gd} is not a distance")
 
 
-def _read_json(path: Path) -> Any:
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise EpisodeFileError(f"{path}: cannot read episode file: {exc.strerror}") from exc
-    try:
-        text = gzip.decompress(raw) if raw[:2] == b"\x1f\x8b" else raw
-        return json.loads(text)
-    except (OSError, EOFError, gzip.BadGzipFile) as exc:
-        raise EpisodeFileError(f"{path}: not a valid gzip file (truncated?): {exc}") from exc
-    except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError, nesting
-        msg = short_repr(str(exc), 200)
-        raise EpisodeFileError(f"{path}: not valid JSON (truncated or corrupt?): {msg}") from exc
+def _read_json(path: Path) -> Any:  # noqa: ANN401 - any JSON document
+    data = read_regular(
+        path,
+        MAX_EPISODE_FILE_BYTES,
+        EpisodeFileError,
+        "episode file",
+        max_unpacked=MAX_EPISODE_FILE_BYTES,
+    )
+    return parse_json(data, path, EpisodeFileError, "episode file")
 
 
-def load_episodes(path: Path) -> list[Episode]:
-    """Read and validate an episode file; EpisodeFileError names the episode and field."""
+_GOALS = TypeAdapter(list[Goal])
+
+
+class _SharedGoals:
+    """`goals_by_category`, each list validated once, on first use, and then shared."""
+
+    def __init__(self, path: Path, raw: dict[str, Any]) -> None:
+        self.path, self.raw = path, raw
+        self.done: dict[str, list[Goal]] = {}
+
+    def get(self, key: str, eid: str) -> list[Goal]:
+        if key in self.done:
+            return self.done[key]
+        if key not in self.raw:
+            raise _fail(
+                self.path, eid, "goals", f"no inline goals and no goals_by_category[{key!r}]"
+            )
+        try:
+            goals = _GOALS.validate_python(self.raw[key])
+        except ValidationError as exc:
+            where = f"{self.path}: goals_by_category[{short_repr(key)}]: "
+            raise EpisodeFileError(format_validation_error(exc, where, "field")) from exc
+        if not goals:
+            raise EpisodeFileError(f"{self.path}: goals_by_category[{short_repr(key)}] is empty")
+        self.done[key] = goals
+        return goals
+
+
+def load_episodes(path: Path, max_episodes: int | None = None) -> list[Episode]:
+    """Read and validate an episode file (only its first `max_episodes` episodes when given);
+    EpisodeFileError names the episode and field."""
     path = Path(path)
     doc = _read_json(path)
     if not isinstance(doc, dict):
@@ -180,28 +217,28 @@ def load_episodes(path: Path) -> list[Episode]:
     version = doc.get("schema_version")
     if version != SCHEMA_VERSION:
         raise EpisodeFileError(
-            f"{path}: field 'schema_version': {version!r}, expected {SCHEMA_VERSION}"
+            f"{path}: field 'schema_version': {short_repr(version)}, expected {SCHEMA_VERSION}"
         )
     raw_eps = doc.get("episodes")
     if not isinstance(raw_eps, list):
         raise EpisodeFileError(f"{path}: field 'episodes' must be a list")
-    shared = doc.get("goals_by_category", {})
-    if not isinstance(shared, dict):
+    if len(raw_eps) > MAX_EPISODES:
+        raise EpisodeFileError(
+            f"{path}: field 'episodes' holds {len(raw_eps)} episodes, more than {MAX_EPISODES}"
+        )
+    shared_raw = doc.get("goals_by_category", {})
+    if not isinstance(shared_raw, dict):
         raise EpisodeFileError(f"{path}: field 'goals_by_category' must be an object")
+    shared = _SharedGoals(path, shared_raw)
     episodes: list[Episode] = []
     seen: set[str] = set()
-    for n, raw in enumerate(raw_eps):
+    for n, raw in enumerate(raw_eps[:max_episodes]):
         eid = str(raw.get("episode_id", f"#{n}")) if isinstance(raw, dict) else f"#{n}"
         if not isinstance(raw, dict):
             raise _fail(path, eid, "episodes", "must be an object")
-        raw = dict(raw)
         if "goals" not in raw:
             key = goals_key(str(raw.get("scene_id")), str(raw.get("object_category")))
-            if key not in shared:
-                raise _fail(
-                    path, eid, "goals", f"no inline goals and no goals_by_category[{key!r}]"
-                )
-            raw["goals"] = shared[key]
+            raw = {**raw, "goals": shared.get(key, eid)}
         try:
             ep = Episode.model_validate(raw)
         except ValidationError as exc:

@@ -30,6 +30,7 @@ from objnav_mj.bench.rundir import (
 )
 from objnav_mj.bench.runner import RunSummary
 from objnav_mj.cli import main
+from tests.bench.record_kit import full_record
 
 FAST = ["sim.max_steps=20", "sim.width=160", "sim.height=120"]
 
@@ -326,7 +327,7 @@ def test_step_file_ids_cannot_escape(tmp_path):
 
 
 def test_an_extra_trailing_newline_does_not_brick_the_directory(tmp_path):
-    rec = {"episode_id": "e1", "success": True}
+    rec = full_record("e1", success=True)
     (tmp_path / RECORDS_FILE).write_text(json.dumps(rec) + "\n\n")
     assert read_records(tmp_path, repair=True) == [rec]
 

@@ -17,13 +17,13 @@ from objnav_mj.bench.record_model import (
 )
 from objnav_mj.bench.records import RecordWriter, read_records
 from objnav_mj.bench.report import RunResult, compare_table, run_tables
+from tests.bench.record_kit import full_record
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "benchmark.md"
 
 
 def _record(i: int, success: bool) -> EpisodeRecord:
-    values = {name: 0 for name in RECORD_FIELDS}
-    values |= {"episode_id": f"e{i}", "scene_id": "s", "object_category": "bed"}
+    values = full_record(f"e{i}", scene_id="s", object_category="bed")
     values |= {"goal_room_type": "bedroom", "success": success, "spl": 0.5 * success}
     return EpisodeRecord(**values)
 

@@ -26,12 +26,11 @@ from objnav_mj.bench.rundir import (
     read_config_document,
     scenes_sha256,
 )
+from tests.bench.record_kit import full_record
 
 
 def record(eid: str, success: bool = True) -> dict:
-    rec = {k: 0 for k in RECORD_FIELDS}
-    rec.update(episode_id=eid, success=success, spl=0.5, failure_mode=None, wall_time_s=1.25)
-    return rec
+    return full_record(eid, success=success, spl=0.5, failure_mode=None, wall_time_s=1.25)
 
 
 def test_append_and_read_back_in_order(tmp_path):

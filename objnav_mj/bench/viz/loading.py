@@ -194,7 +194,12 @@ class EpisodeView:
 
 def load_episode_view(run_dir: Path, episode_id: str) -> EpisodeView:
     """Read one episode of a run directory; VizError names what is missing."""
-    from objnav_mj.bench.records import read_records, read_step_file, step_file_path
+    from objnav_mj.bench.records import (
+        read_map_snapshot,
+        read_records,
+        read_step_file,
+        step_file_path,
+    )
     from objnav_mj.bench.rundir import load_run_config
 
     run_dir = Path(run_dir)
@@ -210,11 +215,7 @@ def load_episode_view(run_dir: Path, episode_id: str) -> EpisodeView:
     if not path.exists():
         raise VizError(f"{path}: step file missing (was the run made with save_steps=false?)")
     steps = read_step_file(run_dir, episode_id)
-    snap_path = path.with_name(f"{episode_id}.npz")
-    snapshot = None
-    if snap_path.exists():
-        with np.load(snap_path) as z:
-            snapshot = {k: z[k] for k in z.files}
+    snapshot = read_map_snapshot(run_dir, episode_id)
     return EpisodeView(
         run_dir=run_dir,
         episode_id=episode_id,
