@@ -11,7 +11,9 @@ manifests, a run directory's records, config and step files) goes through `read_
   more memory than the cap;
 - `parse_json` turns every JSON failure, deep nesting included, into one line.
 
-Errors are raised as the caller's own `ObjnavError` subclass, naming the file.
+Errors are raised as the caller's own `ObjnavError` subclass, naming the file. `FiniteFloat` is
+the number type of every model read from such a file (episodes, scene sidecars): NaN and
+infinity are refused where the file is parsed, not met mid-run.
 """
 
 from __future__ import annotations
@@ -22,9 +24,14 @@ import os
 import stat
 import zlib
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import Field
 
 from objnav_mj.errors import ObjnavError, short_repr
+
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+"""A float that must be finite: every number read from an episode or scene file is one."""
 
 GZIP_MAGIC = b"\x1f\x8b"
 _CHUNK = 1 << 20
@@ -139,7 +146,7 @@ def lstat_kind(path: Path) -> str | None:
     """'symlink', 'dir', 'file' or 'other' for what `path` itself is (None: nothing there)."""
     try:
         mode = os.lstat(path).st_mode
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):
         return None
     if stat.S_ISLNK(mode):
         return "symlink"

@@ -124,8 +124,11 @@ def _display_path(path: Path) -> str:
 
 
 def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
-    """One digest over the MJCF and metadata files of the scenes a run uses (sorted ids)."""
+    """One digest over the files of the scenes a run uses (sorted ids): each MJCF, its
+    metadata sidecar, and every file the MJCF pulls in (includes, meshes, textures, height
+    fields), each of those named by its path relative to the MJCF's directory."""
     from objnav_mj.scenes.metadata import metadata_path_for
+    from objnav_mj.scenes.mjcf_files import mjcf_files
 
     h = hashlib.sha256()
     for scene_id in sorted(set(scene_ids)):
@@ -134,6 +137,9 @@ def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
         meta = metadata_path_for(xml)
         if meta.exists():
             h.update(sha256_file(meta).encode())
+        for dep in mjcf_files(xml):
+            digest = sha256_file(dep) if dep.exists() else "missing"
+            h.update(b"\0" + os.path.relpath(dep, xml.parent).encode() + b"\0" + digest.encode())
     return h.hexdigest()
 
 

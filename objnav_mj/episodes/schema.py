@@ -29,12 +29,12 @@ import json
 import math
 import re
 from pathlib import Path, PurePosixPath
-from typing import Annotated, Any
+from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, field_validator
 
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
-from objnav_mj.safe_io import parse_json, read_regular
+from objnav_mj.safe_io import FiniteFloat, parse_json, read_regular
 
 SCHEMA_VERSION = 1
 _DECIMALS = 4
@@ -50,8 +50,6 @@ of JSON): parsing is bounded before anything is built from the file."""
 MAX_EPISODES = 100_000
 """Most episodes one file may hold (the shipped splits hold at most 1100)."""
 
-FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
-"""A float that must be finite: every number read from an episode or scene file is one."""
 Vec3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
 

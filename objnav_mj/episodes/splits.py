@@ -31,6 +31,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSIONS
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
+from objnav_mj.safe_io import open_regular, parse_json, read_regular
 from objnav_mj.seeding import parse_seeds
 
 MANIFEST_VERSION = 1
@@ -150,12 +151,14 @@ def materialise_scene(name: str, root: Path, rel: str, spec: SplitSpec | None = 
     matches, so parallel workers and interrupted runs never leave a wrong file behind.
     """
     root = Path(root)
-    manifest = json.loads(manifest_path(root, name).read_text())
+    manifest = read_manifest(root, name)
     seed = _scene_seed(rel)
     listed = {
         k: v
         for k, v in manifest["files"].items()
-        if k.startswith(f"scenes/{name}/") and Path(k).stem == f"house_{seed}"
+        if k.split("/")[:2] == ["scenes", name]
+        and k.count("/") == 2
+        and Path(k).stem == f"house_{seed}"
     }
     if not listed:
         raise SplitError(f"{manifest_path(root, name)}: no scene house_{seed} in split {name!r}")
@@ -178,7 +181,7 @@ def materialise_scene(name: str, root: Path, rel: str, spec: SplitSpec | None = 
 def materialise_split(name: str, root: Path, spec: SplitSpec | None = None) -> int:
     """Materialise every missing house of a `materialise` split; returns how many were made."""
     root = Path(root)
-    manifest = json.loads(manifest_path(root, name).read_text())
+    manifest = read_manifest(root, name)
     made = 0
     for key in sorted(manifest["files"]):
         if (
@@ -192,14 +195,44 @@ def materialise_split(name: str, root: Path, spec: SplitSpec | None = None) -> i
 
 
 def sha256_file(path: Path) -> str:
-    """Hex sha256 of a file's bytes (streamed by hashlib.file_digest)."""
-    with open(path, "rb") as f:
+    """Hex sha256 of a regular file's bytes (streamed by hashlib.file_digest; a FIFO or device
+    is refused, never waited on)."""
+    fd = open_regular(Path(path), SplitError)
+    with os.fdopen(fd, "rb") as f:
         return hashlib.file_digest(f, "sha256").hexdigest()
 
 
 def manifest_path(root: Path, name: str) -> Path:
     """episodes/<name>.manifest.json under root."""
     return Path(root) / "episodes" / f"{name}.manifest.json"
+
+
+MAX_MANIFEST_BYTES = 16 * 1024 * 1024
+"""Largest manifest read (the largest shipped one is a few kB)."""
+
+
+def read_manifest(root: Path, name: str) -> dict[str, Any]:
+    """A split's manifest, bounded and checked: `files` maps relative paths of plain names
+    (checked like episode ids: no `..`, no separator tricks, no hidden component) to sha256
+    sums, so no key can name a file outside the data root."""
+    from objnav_mj.episodes.schema import is_plain_name
+
+    path = manifest_path(root, name)
+    doc = parse_json(
+        read_regular(path, MAX_MANIFEST_BYTES, SplitError, "manifest"), path, SplitError, "manifest"
+    )
+    files = doc.get("files") if isinstance(doc, dict) else None
+    if not isinstance(files, dict):
+        raise SplitError(f"{path}: field 'files' must be an object of path -> sha256")
+    for key, digest in files.items():
+        if not all(is_plain_name(part) for part in key.split("/")):
+            raise SplitError(
+                f"{path}: files key {short_repr(key)} is not a relative path of plain names "
+                "under the data root"
+            )
+        if not (isinstance(digest, str) and len(digest) == 64):
+            raise SplitError(f"{path}: files[{short_repr(key)}] is not a sha256 hex digest")
+    return doc
 
 
 def split_files(root: Path, name: str) -> list[Path]:
@@ -343,9 +376,9 @@ def stale_generators(name: str, manifest: dict[str, Any]) -> list[str]:
 def _compare_with_manifest(name: str, root: Path) -> list[str]:
     mpath = manifest_path(root, name)
     try:
-        manifest = json.loads(mpath.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
-        return [f"{mpath}: cannot read manifest: {exc}"]
+        manifest = read_manifest(root, name)
+    except SplitError as exc:
+        return [str(exc)]
     listed: dict[str, str] = manifest.get("files", {})
     problems = [f"{mpath.name}: {p}" for p in stale_generators(name, manifest)]
     for rel, digest in sorted(listed.items()):

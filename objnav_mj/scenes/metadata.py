@@ -8,6 +8,12 @@ Geom naming convention (also what a bring-your-own scene must follow):
 may contain underscores (tv_monitor); the optional part name is free text after the category
 when the category is known, otherwise everything after the id is the category. Structural geoms
 are named `floor_*`, `wall_*`, `ceiling_*`, `door_*`; they are obstacles but not objects.
+
+A sidecar is untrusted: it is read through `objnav_mj.safe_io` (a regular file of at most
+`MAX_SIDECAR_BYTES`, nesting errors as one line), every number is a finite float within
+`MAX_COORD_M` of the origin, a house spans at most `MAX_SPAN_M` per axis (the navigation grid is
+sized from its bounds), and every list has an upper length, so nothing is allocated from a
+number in the file before it is checked.
 """
 
 from __future__ import annotations
@@ -15,16 +21,38 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
+from typing import Annotated
 
-from pydantic import BaseModel, Field, ValidationError
+from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from objnav_mj.constants import TARGET_CATEGORIES
 from objnav_mj.errors import ObjnavError, format_validation_error
+from objnav_mj.safe_io import FiniteFloat, parse_json, read_regular
 
 METADATA_SCHEMA_VERSION = 1
 V2_KEYS = ("storeys", "stairs")  # top-level keys only v2 scenes write
 
 OBJECT_GEOM_RE = re.compile(r"^obj(?P<id>\d+)_(?P<rest>[a-z][a-z0-9_]*)$")
+
+MAX_SIDECAR_BYTES = 16 * 1024 * 1024
+"""Largest sidecar JSON read (generated ones are under 30 kB)."""
+MAX_COORD_M = 1000.0
+"""Largest |coordinate| (m) in a sidecar."""
+MAX_SPAN_M = 200.0
+"""Widest house (m per axis, bounds_max - bounds_min): grids are sized from the bounds."""
+MAX_ROOMS = 1000
+MAX_OBJECTS = 10_000
+MAX_DOORS = 4000
+MAX_VERTICES = 1000
+"""Most points in one room polygon or stairs footprint."""
+MAX_STOREYS = 32
+MAX_STAIRS = 256
+
+Coord = Annotated[FiniteFloat, Field(ge=-MAX_COORD_M, le=MAX_COORD_M)]
+"""A finite coordinate (m) within MAX_COORD_M of the origin."""
+XY = tuple[Coord, Coord]
+XYZ = tuple[Coord, Coord, Coord]
+Polygon = Annotated[list[XY], Field(max_length=MAX_VERTICES)]
 
 
 KNOWN_CATEGORIES: tuple[str, ...] = TARGET_CATEGORIES + (
@@ -87,7 +115,7 @@ class Room(BaseModel):
 
     id: int
     type: str
-    polygon: list[tuple[float, float]]
+    polygon: Polygon
     storey: int | None = None
 
 
@@ -97,9 +125,9 @@ class Door(BaseModel):
     id: int
     room_a: int
     room_b: int
-    p0: tuple[float, float]
-    p1: tuple[float, float]
-    width: float
+    p0: XY
+    p1: XY
+    width: Annotated[FiniteFloat, Field(ge=0.0, le=MAX_SPAN_M)]
 
 
 class SceneObject(BaseModel):
@@ -108,10 +136,10 @@ class SceneObject(BaseModel):
     instance_id: int
     category: str
     room_id: int
-    position: tuple[float, float, float]
-    yaw: float
-    aabb_min: tuple[float, float, float]
-    aabb_max: tuple[float, float, float]
+    position: XYZ
+    yaw: FiniteFloat
+    aabb_min: XYZ
+    aabb_max: XYZ
     storey: int | None = None  # v2 scenes; None (v1) means storey 0
 
 
@@ -119,7 +147,7 @@ class Storey(BaseModel):
     """One storey of a v2 scene: its index (0 = ground) and the top of its floor slab."""
 
     index: int
-    floor_z: float
+    floor_z: Coord
 
 
 class Stairs(BaseModel):
@@ -128,7 +156,7 @@ class Stairs(BaseModel):
     id: int
     bottom_storey: int
     top_storey: int
-    footprint: list[tuple[float, float]]
+    footprint: Polygon
 
 
 class SceneMetadata(BaseModel):
@@ -137,14 +165,26 @@ class SceneMetadata(BaseModel):
     schema_version: int = METADATA_SCHEMA_VERSION
     generator_version: str = ""
     seed: int | None = None
-    floor_z: float = 0.0
-    bounds_min: tuple[float, float] = Field(description="x, y lower corner of the house")
-    bounds_max: tuple[float, float]
-    rooms: list[Room]
-    doors: list[Door] = []
-    objects: list[SceneObject]
-    storeys: list[Storey] | None = None  # v2 scenes; None (v1) means one storey at floor_z
-    stairs: list[Stairs] | None = None
+    floor_z: Coord = 0.0
+    bounds_min: XY = Field(description="x, y lower corner of the house")
+    bounds_max: XY
+    rooms: Annotated[list[Room], Field(max_length=MAX_ROOMS)]
+    doors: Annotated[list[Door], Field(max_length=MAX_DOORS)] = []
+    objects: Annotated[list[SceneObject], Field(max_length=MAX_OBJECTS)]
+    # v2 scenes; None (v1) means one storey at floor_z
+    storeys: Annotated[list[Storey], Field(max_length=MAX_STOREYS)] | None = None
+    stairs: Annotated[list[Stairs], Field(max_length=MAX_STAIRS)] | None = None
+
+    @model_validator(mode="after")
+    def _bounded_house(self) -> SceneMetadata:
+        """bounds_min below bounds_max, at most MAX_SPAN_M apart on each axis."""
+        for axis, lo, hi in zip("xy", self.bounds_min, self.bounds_max, strict=True):
+            if not lo <= hi <= lo + MAX_SPAN_M:
+                raise ValueError(
+                    f"bounds {axis}: {lo} .. {hi} must span 0 to {MAX_SPAN_M:g} m "
+                    "(bounds_min <= bounds_max)"
+                )
+        return self
 
     def storey_floors(self) -> dict[int, float]:
         """Storey index -> floor z (a v1 scene has the one storey 0 at `floor_z`)."""
@@ -169,16 +209,8 @@ def metadata_path_for(xml_path: Path) -> Path:
 def load_metadata(path: Path) -> SceneMetadata:
     """Read and validate a metadata JSON, raising SceneFileError that names the file and field."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise SceneFileError(f"{path}: cannot read scene metadata: {exc.strerror}") from exc
-    try:
-        raw = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise SceneFileError(
-            f"{path}: not valid JSON (truncated or corrupt?) at line {exc.lineno}: {exc.msg}"
-        ) from exc
+    data = read_regular(path, MAX_SIDECAR_BYTES, SceneFileError, "scene metadata")
+    raw = parse_json(data, path, SceneFileError, "scene metadata")
     try:
         meta = SceneMetadata.model_validate(raw)
     except ValidationError as exc:

@@ -30,6 +30,7 @@ from objnav_mj.scenes.metadata import (
     load_metadata,
     metadata_path_for,
 )
+from objnav_mj.scenes.mjcf_files import check_compiled_limits, check_mjcf_limits
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.surface import SurfaceMap, build_surface_map, walkable_kind
 
@@ -149,12 +150,14 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
         raise SceneFileError(f"{xml_path}: scene file not found")
     meta_path = metadata_path_for(xml_path)
     metadata = load_metadata(meta_path) if meta_path.is_file() else None
+    check_mjcf_limits(xml_path)  # declared sizes and named files, before MuJoCo allocates
     try:
         spec = mujoco.MjSpec.from_file(str(xml_path))
         _add_agent(spec, config)
         model = spec.compile()
     except Exception as exc:  # mujoco raises ValueError with its own parser message
         raise SceneFileError(f"{xml_path}: cannot compile MJCF: {exc}") from exc
+    check_compiled_limits(xml_path, model.ngeom, model.nhfielddata, model.ntexdata)
     data = mujoco.MjData(model)
     known = set(KNOWN_CATEGORIES)
     if metadata is not None:
