@@ -121,10 +121,13 @@ def read_regular(
     fd = open_regular(path, error, what, follow_symlinks)
     try:
         with os.fdopen(fd, "rb") as fh:
-            data = fh.read(max_bytes + 1)
+            size = os.fstat(fh.fileno()).st_size
+            data = b"" if size > max_bytes else fh.read(size + 1)
+            if len(data) > size:  # still growing: read on, up to the cap
+                data += fh.read(max_bytes + 1 - len(data))
     except OSError as exc:
         raise error(f"{path}: cannot read {what}: {exc.strerror}") from None
-    if len(data) > max_bytes:
+    if size > max_bytes or len(data) > max_bytes:
         raise error(f"{path}: {what} is larger than {max_bytes} bytes; refusing it")
     if max_unpacked is not None and data[:2] == GZIP_MAGIC:
         return _unpack(data, max_unpacked, path, error, what)
