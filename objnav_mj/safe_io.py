@@ -37,8 +37,8 @@ GZIP_MAGIC = b"\x1f\x8b"
 _CHUNK = 1 << 20
 
 
-def _kind(mode: int) -> str:
-    """What a non-regular file is, for the message."""
+def file_kind(mode: int) -> str:
+    """What a file of this `st_mode` is, for messages ('a FIFO', 'a directory', ...)."""
     if stat.S_ISDIR(mode):
         return "a directory"
     if stat.S_ISFIFO(mode):
@@ -47,7 +47,9 @@ def _kind(mode: int) -> str:
         return "a device"
     if stat.S_ISSOCK(mode):
         return "a socket"
-    return "not a regular file"
+    if stat.S_ISLNK(mode):
+        return "a symlink"
+    return "a regular file" if stat.S_ISREG(mode) else "not a regular file"
 
 
 def open_regular(
@@ -73,7 +75,7 @@ def open_regular(
     st = os.fstat(fd)
     if not stat.S_ISREG(st.st_mode):
         os.close(fd)
-        raise error(f"{path}: {what} is {_kind(st.st_mode)}, not a regular file")
+        raise error(f"{path}: {what} is {file_kind(st.st_mode)}, not a regular file")
     os.set_blocking(fd, True)
     return fd
 

@@ -41,7 +41,7 @@ from objnav_mj.bench.config import (
 from objnav_mj.bench.records import RECORDS_FILE, STEPS_DIR, atomic_write
 from objnav_mj.episodes.splits import resolve_scene_path, sha256_file
 from objnav_mj.errors import ObjnavError, format_validation_error
-from objnav_mj.safe_io import lstat_kind, open_regular
+from objnav_mj.safe_io import file_kind, lstat_kind, open_regular
 
 log = logging.getLogger(__name__)
 
@@ -192,7 +192,8 @@ def check_entries(run_dir: Path) -> None:
             )
         if kind not in (None, want):
             shown = "a directory" if want == "dir" else "a regular file"
-            raise RunDirError(f"{Path(run_dir) / name} is not {shown}; use another --out")
+            found = file_kind(os.lstat(Path(run_dir) / name).st_mode)
+            raise RunDirError(f"{Path(run_dir) / name} is {found}, not {shown}; use another --out")
 
 
 def read_config_document(run_dir: Path) -> dict[str, Any]:
