@@ -263,3 +263,35 @@ def test_a_map_snapshot_declaring_huge_arrays_is_refused(run_dir, monkeypatch):
         records_mod.read_map_snapshot(run_dir, "e1")
     monkeypatch.undo()
     assert records_mod.read_map_snapshot(run_dir, "e1")["value"].shape == (64, 64)
+
+
+# ---- scene files refused at preflight, before the run directory exists ----------------------
+
+
+def _mini_copy(tmp_path: Path, mini_split, edit) -> Path:  # noqa: ANN001 - edit(sidecar doc)
+    """A scenes root holding mini_v1's houses under the ids its episode file uses."""
+    import shutil
+
+    root = tmp_path / "scenes"
+    shutil.copytree(mini_split.scenes_root / "mini_v1", root / "mini")
+    sidecar = root / "mini" / "house_9000.json"
+    doc = json.loads(sidecar.read_text())
+    edit(doc)
+    sidecar.write_text(json.dumps(doc, allow_nan=True))
+    return root
+
+
+@pytest.mark.parametrize(
+    ("edit", "needle"),
+    [
+        (lambda d: d.__setitem__("floor_z", float("nan")), "field 'floor_z'"),
+        (lambda d: d.__setitem__("bounds_max", [3000.0, 3000.0]), "field 'bounds_max"),
+    ],
+)
+def test_a_bad_sidecar_is_refused_at_preflight(tmp_path, mini_split, edit, needle):
+    root = _mini_copy(tmp_path, mini_split, edit)
+    out = tmp_path / "out"
+    res = _cli("run", "--no-progress", "--episodes", str(mini_split.episodes), "--scenes",
+               str(root), "--out", str(out), "--max-episodes", "2")  # fmt: skip
+    line = _one_line_exit_2(res, needle)
+    assert "house_9000.json" in line and not out.exists()
