@@ -180,9 +180,27 @@ def config_document(
     }
 
 
+_MAX_SCAN_DEPTH = 2
+"""How deep below steps/, report/ and viz/ symlinks are looked for (report/run_files/x.png)."""
+
+
+def _links_below(path: Path, depth: int) -> Path | None:
+    """The first symlink inside the directory `path` (down to `depth` levels), else None."""
+    with os.scandir(path) as entries:
+        for entry in entries:
+            if entry.is_symlink():
+                return Path(entry.path)
+            if depth > 1 and entry.is_dir(follow_symlinks=False):
+                found = _links_below(Path(entry.path), depth - 1)
+                if found is not None:
+                    return found
+    return None
+
+
 def check_entries(run_dir: Path) -> None:
     """Refuse (RunDirError) a run directory whose own names are symlinks or of the wrong kind
-    (`steps` a file, `episodes.jsonl` a FIFO, ...): nothing is read or written through them."""
+    (`steps` a file, `episodes.jsonl` a FIFO, ...), or whose steps/, report/ or viz/ hold a
+    symlink: nothing is read or written through them."""
     for name, want in _ENTRIES.items():
         kind = lstat_kind(Path(run_dir) / name)
         if kind == "symlink":
@@ -194,6 +212,12 @@ def check_entries(run_dir: Path) -> None:
             shown = "a directory" if want == "dir" else "a regular file"
             found = file_kind(os.lstat(Path(run_dir) / name).st_mode)
             raise RunDirError(f"{Path(run_dir) / name} is {found}, not {shown}; use another --out")
+        link = _links_below(Path(run_dir) / name, _MAX_SCAN_DEPTH) if kind == "dir" else None
+        if link is not None:
+            raise RunDirError(
+                f"{link} is a symlink; a run directory's files are never followed out of it "
+                "(use another --out)"
+            )
 
 
 def read_config_document(run_dir: Path) -> dict[str, Any]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -149,7 +150,8 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
     if not xml_path.is_file():
         raise SceneFileError(f"{xml_path}: scene file not found")
     meta_path = metadata_path_for(xml_path)
-    metadata = load_metadata(meta_path) if meta_path.is_file() else None
+    # a sidecar that exists but is no regular file (a FIFO, a directory) is an error, not absent
+    metadata = load_metadata(meta_path) if os.path.lexists(meta_path) else None
     check_mjcf_limits(xml_path)  # declared sizes and named files, before MuJoCo allocates
     try:
         spec = mujoco.MjSpec.from_file(str(xml_path))

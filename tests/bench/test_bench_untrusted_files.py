@@ -110,6 +110,15 @@ def test_a_subdirectory_linked_outside_is_never_written_into(tmp_path, run_dir, 
     assert list(outside.iterdir()) == []
 
 
+def test_a_symlinked_file_inside_report_is_never_written_through(tmp_path, run_dir):
+    victim = _outside(tmp_path) / "victim.md"
+    victim.write_text("keep me")
+    (run_dir / "report").mkdir()
+    (run_dir / "report" / "summary.md").symlink_to(victim)
+    _one_line_exit_2(_cli("report", str(run_dir)), "summary.md is a symlink")
+    assert victim.read_text() == "keep me"
+
+
 def test_a_directory_holding_only_a_lock_symlink_is_not_empty(tmp_path):
     run = tmp_path / "run"
     run.mkdir()

@@ -91,6 +91,14 @@ def test_a_fifo_sidecar_never_hangs(tmp_path):
         load_metadata(tmp_path / "house.json")
 
 
+@pytest.mark.timeout(30)
+def test_a_fifo_sidecar_next_to_a_scene_is_an_error_not_absent(tmp_path):
+    shutil.copytree(EXAMPLE, tmp_path / "byo")
+    os.mkfifo(tmp_path / "byo" / "flat.json")
+    with pytest.raises(SceneFileError, match="flat.json: scene metadata is a FIFO"):
+        load_scene(tmp_path / "byo" / "flat.xml", SimConfig())
+
+
 # ---- MJCF limits, checked before MuJoCo compiles -------------------------------------------
 
 _MJCF = """<mujoco>
