@@ -22,7 +22,7 @@ import os
 import tempfile
 import typing
 import zipfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -38,9 +38,9 @@ log = logging.getLogger(__name__)
 
 RECORDS_FILE = "episodes.jsonl"
 STEPS_DIR = "steps"
-MAX_RECORDS_BYTES = 256 * 1024 * 1024
+MAX_RECORDS_BYTES = 128 * 1024 * 1024
 """Largest episodes.jsonl read (a record is under 1 kB; a file holds at most MAX_EPISODES)."""
-MAX_STEP_FILE_BYTES = 64 * 1024 * 1024
+MAX_STEP_FILE_BYTES = 32 * 1024 * 1024
 """Largest step file read, compressed and decompressed (a 500-step episode is a few MB)."""
 MAX_SNAPSHOT_BYTES = 256 * 1024 * 1024
 """Largest map snapshot (.npz) read, its arrays' declared sizes added up."""
@@ -85,6 +85,15 @@ def _check_record(path: Path, lineno: int, raw: bytes) -> dict[str, Any]:
     return rec
 
 
+def _lines(data: bytes, end: int) -> Iterator[bytes]:
+    """The newline-terminated lines of data[:end], one at a time (no copy of the whole)."""
+    start = 0
+    while start < end:
+        stop = data.index(b"\n", start)
+        yield data[start:stop]
+        start = stop + 1
+
+
 def read_records(run_dir: Path, repair: bool = False) -> list[dict[str, Any]]:
     """All complete records of a run; a half-written last line is skipped (`repair`: cut off,
     once every whole line has been read and validated).
@@ -99,7 +108,7 @@ def read_records(run_dir: Path, repair: bool = False) -> list[dict[str, Any]]:
     good_end = data.rfind(b"\n") + 1  # whole lines end with the newline written last
     records: list[dict[str, Any]] = []
     seen: set[str] = set()
-    for lineno, raw in enumerate(data[:good_end].splitlines(), start=1):
+    for lineno, raw in enumerate(_lines(data, good_end), start=1):
         if not raw.strip():
             continue  # an extra newline is not a record; it must not brick the directory
         rec = _check_record(path, lineno, raw)
