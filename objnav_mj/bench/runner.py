@@ -145,6 +145,22 @@ def preflight(config: RunConfig) -> list[Any]:
     return episodes
 
 
+def worker_payloads(episodes: list[Any]) -> list[dict[str, Any]]:
+    """The episodes as JSON-able dicts for the workers. A goal list shared by many episodes
+    (`goals_by_category`) is dumped once and the same list object goes into every payload that
+    uses it: a small file of many episodes sharing a large goal list is never multiplied."""
+    dumped: dict[tuple[int, ...], list[dict[str, Any]]] = {}
+    out = []
+    for ep in episodes:
+        key = tuple(id(g) for g in ep.goals)
+        if key not in dumped:
+            dumped[key] = [g.model_dump(mode="json") for g in ep.goals]
+        row = ep.model_dump(mode="json", exclude={"goals"})
+        row["goals"] = dumped[key]
+        out.append(row)
+    return out
+
+
 def _progress_postfix(records: list[dict[str, Any]]) -> dict[str, str]:
     n = max(len(records), 1)
     return {
@@ -190,7 +206,7 @@ def run_benchmark(
         disable=not progress,
         dynamic_ncols=True,
     )
-    payloads = [e.model_dump(mode="json") for e in pending]
+    payloads = worker_payloads(pending)
     try:
         with (
             stop_on_signals(),

@@ -216,3 +216,14 @@ def test_a_manifest_with_bad_digests_or_json_is_one_line(tmp_path):
     splits.manifest_path(root, "val").write_text("[" * 100_000)
     with pytest.raises(SplitError, match="nested too deeply"):
         read_manifest(root, "val")
+
+
+def test_worker_payloads_share_one_dumped_goal_list(tmp_path):
+    from objnav_mj.bench.runner import worker_payloads
+
+    path = tmp_path / "eps.json.gz"
+    path.write_bytes(gzip.compress(json.dumps(_shared_doc(20)).encode()))
+    eps = load_episodes(path)
+    payloads = worker_payloads(eps)
+    assert len({id(p["goals"]) for p in payloads}) == 1
+    assert payloads[3] == eps[3].model_dump(mode="json")  # the same content as a plain dump
