@@ -13,9 +13,11 @@ import math
 from pathlib import Path
 
 import numpy as np
+from pydantic import ValidationError
 from shapely.geometry import MultiPoint, Point
 from shapely.geometry.polygon import orient
 
+from objnav_mj.errors import format_validation_error
 from objnav_mj.mj import mujoco
 from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
@@ -63,7 +65,15 @@ def _yaw(matrix: np.ndarray) -> float:
 
 
 def derive_metadata(model: mujoco.MjModel) -> SceneMetadata:
-    """Metadata from geom names and poses; rooms are the floor geoms, of type `unknown`."""
+    """Metadata from geom names and poses; rooms are the floor geoms, of type `unknown`.
+    The result meets the sidecar's limits (a 3 km floor is a SceneFileError, as in a file)."""
+    try:
+        return _derive(model)
+    except ValidationError as exc:
+        raise SceneFileError(format_validation_error(exc, "derived metadata: ", "field")) from None
+
+
+def _derive(model: mujoco.MjModel) -> SceneMetadata:
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
     names = [model.geom(g).name for g in range(model.ngeom)]

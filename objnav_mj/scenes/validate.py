@@ -64,13 +64,18 @@ def load_model(xml_path: Path) -> mujoco.MjModel:
     xml_path = Path(xml_path)
     if not xml_path.is_file():
         raise SceneFileError(f"{xml_path}: scene file not found")
+    from objnav_mj.scenes.mjcf_files import check_compiled_limits, check_mjcf_limits
+
+    check_mjcf_limits(xml_path)  # declared sizes and named files, before MuJoCo allocates
     try:
-        return mujoco.MjModel.from_xml_path(str(xml_path))
+        model = mujoco.MjModel.from_xml_path(str(xml_path))
     except ValueError as exc:
         msg = " ".join(str(exc).split()) or "unknown error"
         raise SceneFileError(
             f"{xml_path}: cannot load MJCF (truncated or corrupt?): {msg}"
         ) from exc
+    check_compiled_limits(xml_path, model.ngeom, model.nhfielddata, model.ntexdata)
+    return model
 
 
 def geom_world_aabbs(model: mujoco.MjModel) -> np.ndarray:

@@ -191,7 +191,10 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
         instance_geoms.setdefault(iid, []).append(g)
     mujoco.mj_kinematics(model, data)
     if metadata is None:
-        metadata = derive_metadata(model)
+        try:
+            metadata = derive_metadata(model)
+        except SceneFileError as exc:
+            raise SceneFileError(f"{xml_path}: {exc}") from None
     else:
         by_id = metadata.object_by_id()
         for iid, cat in instance_category.items():

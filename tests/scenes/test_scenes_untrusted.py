@@ -99,6 +99,19 @@ def test_a_fifo_sidecar_next_to_a_scene_is_an_error_not_absent(tmp_path):
         load_scene(tmp_path / "byo" / "flat.xml", SimConfig())
 
 
+def test_a_sidecar_less_scene_kilometres_wide_is_one_line(tmp_path):
+    """Derived metadata (no sidecar) meets the same limits as a sidecar file."""
+    shutil.copytree(EXAMPLE, tmp_path / "byo")
+    xml = tmp_path / "byo" / "flat.xml"
+    text = xml.read_text()
+    old = 'name="floor_0" type="box" pos="3 2 -0.05" size="3 2 0.05"'
+    assert old in text
+    xml.write_text(text.replace(old, old.replace('size="3 2 0.05"', 'size="1500 1500 0.05"')))
+    with pytest.raises(SceneFileError, match="derived metadata: field") as err:
+        load_scene(xml, SimConfig())
+    assert str(xml) in _one_line(err)
+
+
 # ---- MJCF limits, checked before MuJoCo compiles -------------------------------------------
 
 _MJCF = """<mujoco>
