@@ -6,11 +6,11 @@ result, so a run can be audited and replayed (backend `replay`) without a server
 
 from __future__ import annotations
 
-import gzip
 import json
 from pathlib import Path
 from typing import Any
 
+from objnav_mj.safe_io import read_regular
 from objnav_mj.vlm.base import VLMError
 
 RECORD_KEYS = ("prompt_sha256", "image_sha256", "response_text")
@@ -30,11 +30,16 @@ class ExchangeLog:
             fh.flush()
 
 
+MAX_REPLAY_FILE_BYTES = 64 * 1024 * 1024
+"""Largest replay file read, compressed and decompressed (step files are capped at 32 MiB)."""
+
+
 def _open_text(path: Path) -> str:
-    if path.suffix == ".gz":
-        with gzip.open(path, "rt", encoding="utf-8") as fh:
-            return fh.read()
-    return path.read_text(encoding="utf-8")
+    """A replay file's text: a regular file, bounded, a gzip one decompressed to the cap."""
+    data = read_regular(
+        path, MAX_REPLAY_FILE_BYTES, VLMError, "replay log", max_unpacked=MAX_REPLAY_FILE_BYTES
+    )
+    return data.decode("utf-8")
 
 
 def _collect(obj: Any, out: list[dict[str, Any]]) -> None:
@@ -75,12 +80,16 @@ def load_exchanges(path: Path) -> list[dict[str, Any]]:
         try:
             _collect(json.loads(text), records)
             continue
+        except RecursionError:
+            raise VLMError(f"replay log {file}: nested too deeply") from None
         except json.JSONDecodeError:
             pass  # not one document: read it as JSON lines
         for lineno, line in enumerate(text.splitlines(), 1):
             if line.strip():
                 try:
                     _collect(json.loads(line), records)
+                except RecursionError:
+                    raise VLMError(f"replay log {file} line {lineno}: nested too deeply") from None
                 except json.JSONDecodeError as exc:
                     where = f"replay log {file} line {lineno}"
                     raise VLMError(f"{where}: not JSON ({exc.msg})") from exc

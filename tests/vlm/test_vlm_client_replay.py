@@ -144,3 +144,19 @@ def test_replay_tolerates_changed_pixels_when_the_step_is_unambiguous():
     doubled = VLMClient(ReplayBackend(original.exchanges + original.exchanges))
     with pytest.raises(VLMError, match="no exchange"):
         doubled.ask(shifted, make_context(1))  # two candidates: refuse to guess
+
+
+def test_a_replay_gzip_bomb_or_deep_nesting_is_one_line(tmp_path, monkeypatch):
+    from objnav_mj.vlm import exchange
+
+    bomb = tmp_path / "steps.json.gz"
+    with gzip.open(bomb, "wb") as gz:
+        for _ in range(32):
+            gz.write(b" " * (1 << 20))
+    monkeypatch.setattr(exchange, "MAX_REPLAY_FILE_BYTES", 4 * 1024 * 1024)
+    with pytest.raises(VLMError, match="decompresses to more than 4194304 bytes"):
+        exchange.load_exchanges(bomb)
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(VLMError, match="nested too deeply"):
+        exchange.load_exchanges(deep)
