@@ -8,6 +8,11 @@ directory never mixes results of two setups. Version differences are only logged
 While a run writes to a directory it holds an exclusive lock on `DIR/.lock` (`flock`, released
 by the kernel when the process dies, so a killed run never leaves a stale lock): a second run
 on the same directory is refused with a one-line message instead of appending duplicates.
+
+Nothing in a run directory is followed out of it: `config.yaml`, `episodes.jsonl`, `.lock`,
+`steps/`, `report/` and `viz/` must be what they claim (a regular file or a real directory, never
+a symlink), checked before anything is written; config.yaml is read through the same bounded
+YAML loader as `--config`.
 """
 
 from __future__ import annotations
@@ -30,17 +35,30 @@ from objnav_mj.bench.config import (
     RunConfig,
     diff_dicts,
     identity_dict,
+    load_yaml_mapping,
     resolved_dict,
 )
-from objnav_mj.bench.records import atomic_write
+from objnav_mj.bench.records import RECORDS_FILE, STEPS_DIR, atomic_write
 from objnav_mj.episodes.splits import resolve_scene_path, sha256_file
 from objnav_mj.errors import ObjnavError, format_validation_error
+from objnav_mj.safe_io import file_kind, lstat_kind, open_regular
 
 log = logging.getLogger(__name__)
 
 CONFIG_FILE = "config.yaml"
 LOCK_FILE = ".lock"
+REPORT_DIR = "report"
+VIZ_DIR = "viz"
 _IGNORED_IN_EMPTY = frozenset({".gitkeep", LOCK_FILE})
+_ENTRIES: dict[str, str] = {
+    CONFIG_FILE: "file",
+    LOCK_FILE: "file",
+    RECORDS_FILE: "file",
+    STEPS_DIR: "dir",
+    REPORT_DIR: "dir",
+    VIZ_DIR: "dir",
+}
+"""What each name a run writes in its directory must be when present."""
 _HELD: dict[Path, int] = {}
 """Run directories this process has locked -> the lock file's descriptor."""
 _PACKAGES = ("objnav-mj", "mujoco", "numpy", "scipy", "pydantic", "opencv-python-headless")
@@ -117,8 +135,11 @@ def _display_path(path: Path) -> str:
 
 
 def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
-    """One digest over the MJCF and metadata files of the scenes a run uses (sorted ids)."""
+    """One digest over the files of the scenes a run uses (sorted ids): each MJCF, its
+    metadata sidecar, and every file the MJCF pulls in (includes, meshes, textures, height
+    fields), each of those named by its path relative to the MJCF's directory."""
     from objnav_mj.scenes.metadata import metadata_path_for
+    from objnav_mj.scenes.mjcf_files import mjcf_files
 
     h = hashlib.sha256()
     for scene_id in sorted(set(scene_ids)):
@@ -127,6 +148,9 @@ def scenes_sha256(scenes_root: Path, scene_ids: list[str]) -> str:
         meta = metadata_path_for(xml)
         if meta.exists():
             h.update(sha256_file(meta).encode())
+        for dep in mjcf_files(xml):
+            digest = sha256_file(dep) if dep.exists() else "missing"
+            h.update(b"\0" + os.path.relpath(dep, xml.parent).encode() + b"\0" + digest.encode())
     return h.hexdigest()
 
 
@@ -167,19 +191,56 @@ def config_document(
     }
 
 
+_MAX_SCAN_DEPTH = 2
+"""How deep below steps/, report/ and viz/ symlinks are looked for (report/run_files/x.png)."""
+
+
+def _links_below(path: Path, depth: int) -> Path | None:
+    """The first symlink inside the directory `path` (down to `depth` levels), else None."""
+    with os.scandir(path) as entries:
+        for entry in entries:
+            if entry.is_symlink():
+                return Path(entry.path)
+            if depth > 1 and entry.is_dir(follow_symlinks=False):
+                found = _links_below(Path(entry.path), depth - 1)
+                if found is not None:
+                    return found
+    return None
+
+
+def check_entries(run_dir: Path) -> None:
+    """Refuse (RunDirError) a run directory whose own names are symlinks or of the wrong kind
+    (`steps` a file, `episodes.jsonl` a FIFO, ...), or whose steps/, report/ or viz/ hold a
+    symlink: nothing is read or written through them."""
+    for name, want in _ENTRIES.items():
+        kind = lstat_kind(Path(run_dir) / name)
+        if kind == "symlink":
+            raise RunDirError(
+                f"{Path(run_dir) / name} is a symlink; a run directory's files are never "
+                "followed out of it (use another --out)"
+            )
+        if kind not in (None, want):
+            shown = "a directory" if want == "dir" else "a regular file"
+            found = file_kind(os.lstat(Path(run_dir) / name).st_mode)
+            raise RunDirError(f"{Path(run_dir) / name} is {found}, not {shown}; use another --out")
+        link = _links_below(Path(run_dir) / name, _MAX_SCAN_DEPTH) if kind == "dir" else None
+        if link is not None:
+            raise RunDirError(
+                f"{link} is a symlink; a run directory's files are never followed out of it "
+                "(use another --out)"
+            )
+
+
 def read_config_document(run_dir: Path) -> dict[str, Any]:
-    """Parsed config.yaml of a run directory."""
+    """Parsed config.yaml of a run directory (bounded like `--config`, never a symlink)."""
     path = Path(run_dir) / CONFIG_FILE
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise RunDirError(f"{path}: cannot read: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise RunDirError(f"{path}: not a text file (not UTF-8)") from None
-    except yaml.YAMLError as exc:
-        raise RunDirError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
-    if not isinstance(doc, dict) or "config" not in doc:
+    check_entries(run_dir)
+    doc = load_yaml_mapping(path, follow_symlinks=False)
+    if not isinstance(doc.get("config"), dict):
         raise RunDirError(f"{path}: not an objnav-bench run config (no 'config' section)")
+    for key in ("data", "software"):
+        if not isinstance(doc.get(key, {}), dict):
+            raise RunDirError(f"{path}: section {key!r} must be a mapping")
     return doc
 
 
@@ -253,10 +314,7 @@ def lock_run_dir(run_dir: Path) -> None:
     key = run_dir.resolve()
     if key in _HELD:
         return
-    try:
-        fd = os.open(run_dir / LOCK_FILE, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o666)
-    except OSError as exc:
-        raise RunDirError(f"{run_dir}: cannot create {LOCK_FILE}: {exc.strerror}") from None
+    fd = open_regular(run_dir / LOCK_FILE, RunDirError, "lock file", False, os.O_RDWR | os.O_CREAT)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
@@ -294,13 +352,18 @@ def prepare_run_dir(
     resuming. The lock stays held (see `release_run_dir`); on any refusal it is released."""
     run_dir = Path(run_dir)
     path = run_dir / CONFIG_FILE
-    if not path.exists() and run_dir.is_dir():
-        if any(p.name not in _IGNORED_IN_EMPTY for p in run_dir.iterdir()):
+    if run_dir.is_dir():
+        check_entries(run_dir)
+    if lstat_kind(path) is None and run_dir.is_dir():
+        if any(
+            p.name not in _IGNORED_IN_EMPTY or lstat_kind(p) != "file" for p in run_dir.iterdir()
+        ):
             raise RunDirError(f"{run_dir} is not empty and has no {CONFIG_FILE}; use another --out")
     _make_dir(run_dir)
     lock_run_dir(run_dir)
     try:
-        if path.exists():  # also when another run created it while we waited for the lock
+        check_entries(run_dir)  # again under the lock: another process may have planted a link
+        if lstat_kind(path) is not None:  # also when another run created it meanwhile
             check_compatible(run_dir, config, episodes_file, scenes_digest)
             return True
         text = yaml.safe_dump(
@@ -321,6 +384,7 @@ __all__ = [
     "ConfigError",
     "RunDirError",
     "check_compatible",
+    "check_entries",
     "load_run_config",
     "lock_run_dir",
     "prepare_run_dir",

@@ -113,9 +113,7 @@ def load_split_episodes(config: RunConfig) -> list[Any]:
         )
     if not scenes_root.is_dir():
         raise ConfigError(f"scenes_root {str(scenes_root)!r} is not a directory")
-    episodes = load_episodes(episodes_file)
-    if config.max_episodes is not None:
-        episodes = episodes[: config.max_episodes]
+    episodes = load_episodes(episodes_file, config.max_episodes)
     missing = sorted(
         {e.scene_id for e in episodes if not resolve_scene_path(scenes_root, e.scene_id).exists()}
     )
@@ -145,6 +143,22 @@ def preflight(config: RunConfig) -> list[Any]:
         except ImportError:
             raise ConfigError("executor 'ray' needs Ray: pip install 'objnav-mj[ray]'") from None
     return episodes
+
+
+def worker_payloads(episodes: list[Any]) -> list[dict[str, Any]]:
+    """The episodes as JSON-able dicts for the workers. A goal list shared by many episodes
+    (`goals_by_category`) is dumped once and the same list object goes into every payload that
+    uses it: a small file of many episodes sharing a large goal list is never multiplied."""
+    dumped: dict[tuple[int, ...], list[dict[str, Any]]] = {}
+    out = []
+    for ep in episodes:
+        key = tuple(id(g) for g in ep.goals)
+        if key not in dumped:
+            dumped[key] = [g.model_dump(mode="json") for g in ep.goals]
+        row = ep.model_dump(mode="json", exclude={"goals"})
+        row["goals"] = dumped[key]
+        out.append(row)
+    return out
 
 
 def _progress_postfix(records: list[dict[str, Any]]) -> dict[str, str]:
@@ -192,7 +206,7 @@ def run_benchmark(
         disable=not progress,
         dynamic_ncols=True,
     )
-    payloads = [e.model_dump(mode="json") for e in pending]
+    payloads = worker_payloads(pending)
     try:
         with (
             stop_on_signals(),

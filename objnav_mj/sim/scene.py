@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -30,6 +31,7 @@ from objnav_mj.scenes.metadata import (
     load_metadata,
     metadata_path_for,
 )
+from objnav_mj.scenes.mjcf_files import check_compiled_limits, check_mjcf_limits
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.surface import SurfaceMap, build_surface_map, walkable_kind
 
@@ -148,13 +150,16 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
     if not xml_path.is_file():
         raise SceneFileError(f"{xml_path}: scene file not found")
     meta_path = metadata_path_for(xml_path)
-    metadata = load_metadata(meta_path) if meta_path.is_file() else None
+    # a sidecar that exists but is no regular file (a FIFO, a directory) is an error, not absent
+    metadata = load_metadata(meta_path) if os.path.lexists(meta_path) else None
+    check_mjcf_limits(xml_path)  # declared sizes and named files, before MuJoCo allocates
     try:
         spec = mujoco.MjSpec.from_file(str(xml_path))
         _add_agent(spec, config)
         model = spec.compile()
     except Exception as exc:  # mujoco raises ValueError with its own parser message
         raise SceneFileError(f"{xml_path}: cannot compile MJCF: {exc}") from exc
+    check_compiled_limits(xml_path, model.ngeom, model.nhfielddata, model.ntexdata)
     data = mujoco.MjData(model)
     known = set(KNOWN_CATEGORIES)
     if metadata is not None:
@@ -186,7 +191,10 @@ def load_scene(xml_path: Path, config: SimConfig) -> SimScene:
         instance_geoms.setdefault(iid, []).append(g)
     mujoco.mj_kinematics(model, data)
     if metadata is None:
-        metadata = derive_metadata(model)
+        try:
+            metadata = derive_metadata(model)
+        except SceneFileError as exc:
+            raise SceneFileError(f"{xml_path}: {exc}") from None
     else:
         by_id = metadata.object_by_id()
         for iid, cat in instance_category.items():
