@@ -69,6 +69,18 @@ IMAGE_HEIGHT = 480
 HFOV_DEG = 79.0
 """Horizontal field of view of the egocentric camera, degrees."""
 
+FORWARD_STEP = 0.25
+"""Metres one MOVE_FORWARD moves the agent (when nothing blocks it)."""
+
+TURN_ANGLE_DEG = 30.0
+"""Degrees one TURN_LEFT / TURN_RIGHT turns the agent."""
+
+OBSTACLE_MIN_HEIGHT = 0.15
+"""Metres above the floor where the obstacle band starts: lower things (rugs, thresholds) are
+passable. The default of two settings: the simulator's collision body and ground-truth grid
+(`SimConfig.obstacle_min_height`) and the agent's depth map (`agent.mapping.obstacle_min_height`,
+its own perception choice, which it may tune without changing what blocks it)."""
+
 
 def vertical_fov(hfov: float, width: int, height: int) -> float:
     """Vertical field of view (radians; MuJoCo's `fovy` in degrees) of a pinhole camera with

@@ -15,7 +15,10 @@ from objnav_mj.constants import (
     AGENT_HEIGHT,
     AGENT_RADIUS,
     CAMERA_HEIGHT,
+    FORWARD_STEP,
     MAX_STEP_UP,
+    OBSTACLE_MIN_HEIGHT,
+    TURN_ANGLE_DEG,
     wrap_angle,
 )
 from objnav_mj.types import Action, CameraIntrinsics, Observation
@@ -42,8 +45,8 @@ class BoxWorld:
     intrinsics: CameraIntrinsics
     camera_height: float = CAMERA_HEIGHT
     radius: float = AGENT_RADIUS
-    forward_step: float = 0.25
-    turn: float = math.radians(30.0)
+    forward_step: float = FORWARD_STEP
+    turn: float = math.radians(TURN_ANGLE_DEG)
     pos: np.ndarray = field(default_factory=lambda: np.zeros(2))
     heading: float = 0.0
     z: float = 0.0  # height of the surface the agent stands on (a box top, or 0)
@@ -141,7 +144,7 @@ class BoxWorld:
         that reaches into its height band and is not a step it can climb from there?"""
         z = self.z if z is None else z
         for b in self.boxes:
-            if b.z1 < z + 0.15 or b.z0 > z + AGENT_HEIGHT or b.z1 <= z + MAX_STEP_UP:
+            if b.z1 < z + OBSTACLE_MIN_HEIGHT or b.z0 > z + AGENT_HEIGHT or b.z1 <= z + MAX_STEP_UP:
                 continue
             qx = min(max(p[0], b.x0), b.x1)
             qy = min(max(p[1], b.y0), b.y1)

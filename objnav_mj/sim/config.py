@@ -8,6 +8,9 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from objnav_mj.constants import (
+    FORWARD_STEP,
+    OBSTACLE_MIN_HEIGHT,
+    TURN_ANGLE_DEG,
     AGENT_HEIGHT,
     AGENT_RADIUS,
     CAMERA_HEIGHT,
@@ -52,13 +55,16 @@ class SimConfig(BaseModel):
         2, description="GPS components: 2 (x forward, y left) or 3 (+ z up), as Habitat's GPS"
     )
     # agent and actions
-    forward_step: float = Field(0.25, gt=0.0)
-    turn_angle_deg: float = Field(30.0, gt=0.0, lt=180.0)
+    forward_step: float = Field(FORWARD_STEP, gt=0.0)
+    turn_angle_deg: float = Field(TURN_ANGLE_DEG, gt=0.0, lt=180.0)
     agent_radius: float = Field(AGENT_RADIUS, gt=0.0)
     agent_height: float = Field(AGENT_HEIGHT, gt=0.0)
     camera_height: float = Field(CAMERA_HEIGHT, gt=0.0)
     obstacle_min_height: float = Field(
-        0.15, ge=0.0, description="bottom of the obstacle band: thinner floor objects are passable"
+        OBSTACLE_MIN_HEIGHT,
+        ge=0.0,
+        description="bottom of the agent body's collision band and of the ground-truth grid's "
+        "obstacles: lower floor objects are passable (the agent's map has its own setting)",
     )
     collision_bisect_iters: int = Field(6, ge=0, le=20)
     look_actions: bool = Field(False, description="add Habitat's LOOK_UP / LOOK_DOWN actions")

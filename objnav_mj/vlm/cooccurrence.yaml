@@ -77,8 +77,8 @@ scoring:
   blocked_ahead: {within_m: 0.35, forward_factor: 0.2}  # an obstacle this close cuts forward
   # stairs seen in a third (the share of its rays meeting stair cells within stairs_ray_m)
   # times (1 - room typicality), only with storeys known: the stairs_* terms, which a table
-  # may weight under actions (unweighted here: docs/vlm.md, Stairs)
-  fov_deg: 79.0
+  # may weight under actions (unweighted here: docs/vlm.md, Stairs); the thirds' rays span the
+  # camera's field of view (fov_deg, default: objnav_mj.constants.HFOV_DEG)
   stairs_ray_m: 4.0
   stairs_rays: 5
   target_ahead_forward: 1.2      # forward is at least this with the target in the centre third

@@ -25,7 +25,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, model_validator
 
-from objnav_mj.constants import SCORE_KEYS
+from objnav_mj.constants import HFOV_DEG, SCORE_KEYS
 from objnav_mj.errors import format_validation_error
 from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
@@ -118,7 +118,7 @@ class ScoringWeights(_Model):
     blocked_ahead: BlockedAhead
     target_ahead_forward: float
     turning_loop: TurningLoop
-    fov_deg: float = 79.0  # the camera's horizontal field of view: the thirds' rays
+    fov_deg: float = HFOV_DEG  # the camera's horizontal field of view: the thirds' rays
     stairs_ray_m: float = 4.0  # stairs this far along a third's rays count as seen there
     stairs_rays: int = 5  # rays per third
 
