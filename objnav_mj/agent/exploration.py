@@ -78,10 +78,13 @@ class FrontierExploration(ExplorationStrategy):
         st = self.state
         cfg, nav = st.config, st.navigator
         nav.since_plan += 1
-        reached = nav.waypoint is not None and math.dist(gps, nav.waypoint) < cfg.waypoint_reached_m
+        reached = (
+            nav.waypoint is not None
+            and math.dist(gps, nav.waypoint) < cfg.exploration.waypoint_reached_m
+        )
         if reached:
             nav.blacklist.append(nav.waypoint)
-        if cfg.stair_commit:
+        if cfg.storeys.stair_commit:
             action = self.flight.act(gps, heading, blocked)
             if action is not None:
                 return _explore(action, Reason.STAIRS)
@@ -108,19 +111,24 @@ class FrontierExploration(ExplorationStrategy):
             grid = nav.plan(st.map, gps)
         frontiers = [
             f
-            for f in find_frontiers(grid, cfg.min_frontier_cells, self._open_stairs(grid))
-            if not is_blacklisted(f.xy, nav.blacklist, cfg.blacklist_radius_m)
+            for f in find_frontiers(
+                grid, cfg.exploration.min_frontier_cells, self._open_stairs(grid)
+            )
+            if not is_blacklisted(f.xy, nav.blacklist, cfg.exploration.blacklist_radius_m)
         ]
         self.rank(frontiers, grid)
         nav.num_frontiers = len(frontiers)
         chosen = select_waypoint(frontiers, nav.waypoint, cfg)
         if chosen is None:
             nav.waypoint, nav.waypoint_value, nav.path = None, None, None
-            if cfg.patrol_when_explored and nav.blacklist_cleared:
+            if cfg.exploration.patrol_when_explored and nav.blacklist_cleared:
                 self._patrol(grid, gps)
             return
         self.patrol_xy = None
-        if nav.waypoint is None or math.dist(chosen.xy, nav.waypoint) > cfg.waypoint_switch_m:
+        if (
+            nav.waypoint is None
+            or math.dist(chosen.xy, nav.waypoint) > cfg.exploration.waypoint_switch_m
+        ):
             st.stuck.waypoint_changed(st.step, chosen.xy)
         nav.waypoint = chosen.xy
         nav.waypoint_value = float(chosen.value)
@@ -147,7 +155,7 @@ class FrontierExploration(ExplorationStrategy):
         """Mark the flights seen only from their side (side_flights.py) as stairs up while
         the storey above is not visited; True when the map changed."""
         st = self.state
-        cfg, omap = st.config, st.map
+        cfg, omap = st.config.storeys.side_flight, st.map
         if omap.edge_top is None or st.storey + 1 in st.visited_storeys:
             return False
         flights = find_side_flights(
@@ -178,7 +186,10 @@ class FrontierExploration(ExplorationStrategy):
         detector may have missed the target), instead of giving up with STOP."""
         st = self.state
         cfg, nav = st.config, st.navigator
-        if self.patrol_xy is not None and math.dist(gps, self.patrol_xy) > cfg.patrol_reached_m:
+        if (
+            self.patrol_xy is not None
+            and math.dist(gps, self.patrol_xy) > cfg.exploration.patrol_reached_m
+        ):
             cell = grid.to_cell(*self.patrol_xy)
             if grid.inside(*cell) and np.isfinite(grid.dist[cell]):
                 nav.waypoint = self.patrol_xy
@@ -186,7 +197,9 @@ class FrontierExploration(ExplorationStrategy):
                 return
         # a second pass: the places given up on get another chance
         st.memory.blacklist.clear()
-        rr, cc = np.nonzero(np.isfinite(grid.dist) & (grid.dist >= cfg.patrol_min_distance_m))
+        rr, cc = np.nonzero(
+            np.isfinite(grid.dist) & (grid.dist >= cfg.exploration.patrol_min_distance_m)
+        )
         if rr.size == 0:
             self.patrol_xy = None
             return
@@ -205,10 +218,12 @@ class FrontierExploration(ExplorationStrategy):
         if memory.lead_expired(st.step):
             self._drop_lead(blacklist=False)
             return None
-        if math.dist(gps, lead) <= cfg.lead_radius_m and (
-            nav.path is None or math.dist(nav.path[-1], gps) < cfg.waypoint_reached_m
+        if math.dist(gps, lead) <= cfg.goal.lead_radius_m and (
+            nav.path is None or math.dist(nav.path[-1], gps) < cfg.exploration.waypoint_reached_m
         ):
-            if abs(bearing_error(lead, gps, heading)) > math.radians(cfg.turn_threshold_deg):
+            if abs(bearing_error(lead, gps, heading)) > math.radians(
+                cfg.planner.turn_threshold_deg
+            ):
                 return _explore(turn_towards(lead, gps, heading), Reason.LEAD_FACE)
             self._drop_lead(blacklist=True)  # close, facing it, still not confirmed
             return None
@@ -220,7 +235,7 @@ class FrontierExploration(ExplorationStrategy):
                 return None
             x, y = grid.to_xy(rr, cc)
             e = np.hypot(x - lead[0], y - lead[1])
-            ok = e <= cfg.lead_radius_m - cfg.lead_approach_margin_m
+            ok = e <= cfg.goal.lead_radius_m - cfg.goal.lead_approach_margin_m
             i = (
                 int(np.argmin(np.where(ok, grid.dist[rr, cc], np.inf)))
                 if ok.any()
@@ -274,9 +289,9 @@ class FlightWalk:
             if towards in st.visited_storeys:
                 return None
             self._start(gps, heading, STAIRS_UP if st.standing > 0 else STAIRS_DOWN)
-        elif not on_flight or self.steps >= cfg.stair_commit_max_steps:
+        elif not on_flight or self.steps >= cfg.storeys.stair_commit_max_steps:
             if on_flight:  # abandoned: let the planner try something else for a while
-                self.cooldown_until = st.step + cfg.stair_commit_max_steps // 2
+                self.cooldown_until = st.step + cfg.storeys.stair_commit_max_steps // 2
             self.stop()
             return None
         self.steps += 1
@@ -287,11 +302,18 @@ class FlightWalk:
             side = math.sin(heading - math.atan2(self.axis[1], self.axis[0]))
             if abs(side) < 0.05:  # heading along the line: away from where the agent is
                 side = float(rel @ normal)
-            self.origin = self.origin - cfg.stair_line_shift_m * np.sign(side) * normal
+            self.origin = self.origin - cfg.storeys.stair_line_shift_m * np.sign(side) * normal
             rel = gps - self.origin
         s = float(rel @ self.axis)
         ahead = self.origin + np.outer(
-            s + np.array([0.0, cfg.stair_commit_lookahead_m, 2 * cfg.stair_commit_lookahead_m]),
+            s
+            + np.array(
+                [
+                    0.0,
+                    cfg.storeys.stair_commit_lookahead_m,
+                    2 * cfg.storeys.stair_commit_lookahead_m,
+                ]
+            ),
             self.axis,
         )
         action, _ = next_action(ahead, gps, heading, cfg)
@@ -307,7 +329,7 @@ class FlightWalk:
         omap = st.map
         f = omap.frame
         r, c = (int(v) for v in f.to_cell(gps[0], gps[1]))
-        k = int(round(st.config.stair_walls_radius_m * f.cells_per_metre))
+        k = int(round(st.config.storeys.stair_walls_radius_m * f.cells_per_metre))
         r0, c0 = max(r - k, 0), max(c - k, 0)
         win = omap.obstacle[r0 : r + k + 1, c0 : c + k + 1]
         rows, cols = np.nonzero(win)
@@ -317,7 +339,7 @@ class FlightWalk:
         axis = np.array([math.cos(angle), math.sin(angle)])
         normal = np.array([-axis[1], axis[0]])
         origin = np.asarray(gps, np.float64).copy()
-        k = int(round(st.config.stair_walls_radius_m / 2.5 * f.cells_per_metre))
+        k = int(round(st.config.storeys.stair_walls_radius_m / 2.5 * f.cells_per_metre))
         r0, c0 = max(r - k, 0), max(c - k, 0)
         rows, cols = np.nonzero(omap.stairs[r0 : r + k + 1, c0 : c + k + 1] == kind)
         if rows.size:  # through the middle of the stair cells beside the agent
@@ -341,7 +363,7 @@ class FlightWalk:
         quarter = math.pi / 2.0
         nearest = phi + quarter * round((heading - phi) / quarter)
         if abs(wrap_angle(nearest - heading)) <= math.radians(
-            self.state.config.stair_axis_snap_deg
+            self.state.config.storeys.stair_axis_snap_deg
         ):
             return float(nearest)
         for k in range(4):
@@ -377,7 +399,7 @@ class ValueMapFrontier(FrontierExploration):
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         st = self.state
         vals = pooled_values(grid, st.values.value)
-        r = int(round(st.config.frontier_query_radius_cells / grid.factor))
+        r = int(round(st.config.exploration.frontier_query_radius_cells / grid.factor))
         for f in frontiers:
             f.value = query_value_map(f, vals, r)
 
@@ -395,11 +417,11 @@ class RandomWalk(ExplorationStrategy):
         if self.turns_left > 0:
             self.turns_left -= 1
             return _explore(st.turn_dir, Reason.RANDOM_TURN)
-        ahead = cfg.random_free_ahead_steps * cfg.forward_step
+        ahead = cfg.random_walk.random_free_ahead_steps * cfg.embodiment.forward_step
         ahead_free = st.map.is_free_ahead(gps, heading, ahead)
-        if blocked or not ahead_free or st.rng.random() < cfg.random_turn_prob:
+        if blocked or not ahead_free or st.rng.random() < cfg.random_walk.random_turn_prob:
             st.turn_dir = TURNS[int(st.rng.integers(2))]
-            self.turns_left = int(st.rng.integers(0, cfg.random_turn_steps))
+            self.turns_left = int(st.rng.integers(0, cfg.random_walk.random_turn_steps))
             return _explore(st.turn_dir, Reason.RANDOM_TURN)
         return _explore(Action.MOVE_FORWARD, Reason.RANDOM_WALK)
 

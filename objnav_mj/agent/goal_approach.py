@@ -74,21 +74,21 @@ class GoalApproach:
         cfg, nav, memory = st.config, st.navigator, st.memory
         self.steps += 1
         memory.refresh_xy(gps)
-        if memory.xy is None or self.steps > cfg.goal_give_up_steps or memory.contradicted:
+        if memory.xy is None or self.steps > cfg.goal.goal_give_up_steps or memory.contradicted:
             self.give_up()
             return None
         goal = memory.xy
         d = math.dist(gps, goal)
-        if memory.in_view and memory.confirmed and (memory.near or d <= cfg.stop_radius_m):
+        if memory.in_view and memory.confirmed and (memory.near or d <= cfg.goal.stop_radius_m):
             return _goal(Action.STOP, Reason.GOAL_IN_VIEW_STOP)
         err = bearing_error(goal, gps, heading)
-        if d <= cfg.stop_radius_m:
-            if abs(err) > math.radians(cfg.goal_face_tolerance_deg):
+        if d <= cfg.goal.stop_radius_m:
+            if abs(err) > math.radians(cfg.goal.goal_face_tolerance_deg):
                 return _goal(turn_towards(goal, gps, heading), Reason.GOAL_FACE)
             # facing it from close by and not seeing it: a well-confirmed object is trusted
             # (STOP), a barely-seen one was not the target after all (give up)
             self.near_misses += 1
-            if self.near_misses >= cfg.goal_near_miss_frames:
+            if self.near_misses >= cfg.goal.goal_near_miss_frames:
                 if memory.trusted:
                     return _goal(Action.STOP, Reason.GOAL_TRUSTED_STOP)
                 self.give_up()
@@ -101,17 +101,17 @@ class GoalApproach:
             cell = approach_cell(
                 grid,
                 memory.points,
-                cfg.approach_min_m,
-                cfg.stop_radius_m - cfg.approach_margin_m,
+                cfg.goal.approach_min_m,
+                cfg.goal.stop_radius_m - cfg.goal.approach_margin_m,
             )
             if cell is None:
                 self.give_up()
                 return None
             nav.path = grid.path_to(cell)
-        if len(nav.path) <= 2 or math.dist(nav.path[-1], gps) < cfg.path_end_reached_m:
-            if abs(err) > math.radians(cfg.turn_threshold_deg):
+        if len(nav.path) <= 2 or math.dist(nav.path[-1], gps) < cfg.planner.path_end_reached_m:
+            if abs(err) > math.radians(cfg.planner.turn_threshold_deg):
                 return _goal(turn_towards(goal, gps, heading), Reason.GOAL_FACE)
-            if st.map.is_free_ahead(gps, heading, cfg.forward_step):
+            if st.map.is_free_ahead(gps, heading, cfg.embodiment.forward_step):
                 return _goal(Action.MOVE_FORWARD, Reason.GOAL_APPROACH)
             nav.force_replan = True
             return _goal(turn_towards(goal, gps, heading), Reason.GOAL_FACE)

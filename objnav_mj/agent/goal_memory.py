@@ -35,7 +35,7 @@ def object_points(
     `largest_depth_part`), and whether the object is nearer than min_depth (no valid depth but
     covering `near_object_min_mask_fraction` of the image: one point `near_object_distance_m`
     along the mask's central ray)."""
-    s = config.depth_stride
+    s = config.mapping.depth_stride
     fwd, left, _, valid = camera_points(depth, intr, s)
     sub = mask[s // 2 :: s, s // 2 :: s]
     m = sub & valid
@@ -46,18 +46,18 @@ def object_points(
     if not m.any():
         # no valid depth: beyond max_depth (small in the image) or nearer than min_depth
         # (then it fills a good part of the view)
-        if sub.mean() < config.near_object_min_mask_fraction:
+        if sub.mean() < config.goal.near_object_min_mask_fraction:
             return np.zeros((0, 2)), False
         cols = np.flatnonzero(sub.any(axis=0))
         u = float(cols.mean()) * (depth.shape[1] / sub.shape[1])
         lat = -(u - intr.cx) / intr.fx
-        d = config.near_object_distance_m
+        d = config.goal.near_object_distance_m
         x, y = to_agent_frame(np.array([d]), np.array([d * lat]), gps, heading)
         return np.stack([x, y], axis=1), True
     x, y = to_agent_frame(fwd[m], left[m], gps, heading)
     pts = np.stack([x, y], axis=1)[largest_depth_part(np.hypot(fwd[m], left[m]), config)]
-    if len(pts) > config.object_max_points:
-        pts = pts[:: int(math.ceil(len(pts) / config.object_max_points))]
+    if len(pts) > config.goal.object_max_points:
+        pts = pts[:: int(math.ceil(len(pts) / config.goal.object_max_points))]
     return pts, False
 
 
@@ -67,7 +67,7 @@ def largest_depth_part(distance: np.ndarray, config: AgentConfig) -> np.ndarray:
     from it (a wall or door frame a learned mask spilled onto, a metre nearer) is something
     else. Its near end would otherwise be taken for the object's near surface, and
     the agent would stop a metre short. All points when the gap is 0."""
-    gap = config.object_depth_gap_m
+    gap = config.goal.object_depth_gap_m
     if gap <= 0 or distance.size < 2:
         return np.arange(distance.size)
     order = np.argsort(distance, kind="stable")
@@ -93,8 +93,8 @@ def on_other_storey(height: float | None, config: AgentConfig) -> bool:
     floor above, seen from the stairs)."""
     if height is None:
         return False
-    margin = config.goal_other_storey_margin_m
-    return height < -margin or height > config.storey_height_m - margin
+    margin = config.storeys.goal_other_storey_margin_m
+    return height < -margin or height > config.storeys.storey_height_m - margin
 
 
 def min_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -150,7 +150,8 @@ class GoalMemory:
             key=lambda d: -d.pixel_area,
         ):
             if eye_height is not None and on_other_storey(
-                median_height(d.detection.mask, depth, intr, eye_height, cfg.depth_stride), cfg
+                median_height(d.detection.mask, depth, intr, eye_height, cfg.mapping.depth_stride),
+                cfg,
             ):
                 continue
             pts, near = object_points(d.detection.mask, depth, intr, gps, heading, cfg)
@@ -159,7 +160,9 @@ class GoalMemory:
             anchor = pts[np.argmin(np.hypot(pts[:, 0] - gps[0], pts[:, 1] - gps[1]))]
             if self.is_blacklisted(tuple(anchor)):
                 continue
-            same = self.points is not None and min_distance(pts, self.points) < cfg.same_object_m
+            same = (
+                self.points is not None and min_distance(pts, self.points) < cfg.goal.same_object_m
+            )
             if approaching and not same:
                 continue  # another instance while approaching this one
             best = (pts, same, near)
@@ -172,7 +175,7 @@ class GoalMemory:
             self.streak = 0
             if (
                 not approaching
-                and self.missing >= cfg.goal_forget_after_missed
+                and self.missing >= cfg.goal.goal_forget_after_missed
                 and not self.lead_alive(step)
             ):
                 self.confirm = 0
@@ -192,10 +195,10 @@ class GoalMemory:
         else:
             self.confirm = 1
             self.streak = 1
-            if cfg.investigate_leads and not approaching:
+            if cfg.goal.investigate_leads and not approaching:
                 # a first sighting: worth a closer look (misses fall with distance)
                 self.lead_xy = (float(np.median(pts[:, 0])), float(np.median(pts[:, 1])))
-                self.lead_until = step + cfg.lead_timeout_steps
+                self.lead_until = step + cfg.goal.lead_timeout_steps
                 new_lead = True
             self.vlm_agree = False
             self.votes_for, self.votes_against = 1, 0
@@ -222,8 +225,8 @@ class GoalMemory:
             pts, _ = object_points(d.detection.mask, depth, intr, gps, heading, cfg)
             if len(pts) == 0:
                 continue
-            dist, _ = tree.query(pts, distance_upper_bound=cfg.contradiction_match_m)
-            if np.mean(np.isfinite(dist)) > cfg.contradiction_min_fraction:
+            dist, _ = tree.query(pts, distance_upper_bound=cfg.goal.contradiction_match_m)
+            if np.mean(np.isfinite(dist)) > cfg.goal.contradiction_min_fraction:
                 self.votes_against += 1
 
     def refresh_xy(self, gps: np.ndarray) -> None:
@@ -233,13 +236,13 @@ class GoalMemory:
             return
         # a low quantile of distance: the near surface, minus edge outliers
         d = np.hypot(self.points[:, 0] - gps[0], self.points[:, 1] - gps[1])
-        k = int(np.argsort(d)[int(self.config.goal_near_surface_quantile * (len(d) - 1))])
+        k = int(np.argsort(d)[int(self.config.goal.goal_near_surface_quantile * (len(d) - 1))])
         self.xy = (float(self.points[k, 0]), float(self.points[k, 1]))
 
     # ------------------------------------------------------------------ judgements
     def triggered(self, needs_vlm: bool) -> bool:
         """Enough matched frames (and, when `needs_vlm`, the VLM said found) to approach."""
-        if self.xy is None or self.confirm < self.config.goal_confirm_frames:
+        if self.xy is None or self.confirm < self.config.goal.goal_confirm_frames:
             return False
         return self.vlm_agree if needs_vlm else True
 
@@ -248,27 +251,29 @@ class GoalMemory:
         """Seen in enough consecutive frames, or matched often: in view means STOP."""
         cfg = self.config
         return (
-            self.streak >= cfg.goal_stop_confirm_frames or self.votes_for >= cfg.goal_trusted_votes
+            self.streak >= cfg.goal.goal_stop_confirm_frames
+            or self.votes_for >= cfg.goal.goal_trusted_votes
         )
 
     @property
     def trusted(self) -> bool:
         """Matched often and contradicted less: STOP near it even when not in view now."""
         return (
-            self.votes_for >= self.config.goal_trusted_votes and self.votes_against < self.votes_for
+            self.votes_for >= self.config.goal.goal_trusted_votes
+            and self.votes_against < self.votes_for
         )
 
     @property
     def contradicted(self) -> bool:
         """Other categories seen on its points often enough, and more often than the target."""
         return (
-            self.votes_against >= self.config.goal_min_contradictions
+            self.votes_against >= self.config.goal.goal_min_contradictions
             and self.votes_against > self.votes_for
         )
 
     def is_blacklisted(self, xy: XY) -> bool:
         """Whether a place was given up on (a failed candidate or lead)."""
-        return is_blacklisted(xy, self.blacklist, self.config.goal_blacklist_radius_m)
+        return is_blacklisted(xy, self.blacklist, self.config.goal.goal_blacklist_radius_m)
 
     # ------------------------------------------------------------------ changes
     def give_up(self) -> None:

@@ -46,7 +46,7 @@ class ObstacleMap:
 
     def __init__(self, config: AgentConfig) -> None:
         self.config = config
-        self.frame = GridFrame.centred(config.map_size_m, config.cells_per_metre)
+        self.frame = GridFrame.centred(config.mapping.map_size_m, config.mapping.cells_per_metre)
         n = self.frame.size
         self.obstacle = np.zeros((n, n), np.uint8)
         self.explored = np.zeros((n, n), np.uint8)
@@ -55,8 +55,12 @@ class ObstacleMap:
         self.has_stairs = False
         # highest balustrade-like top edge per cell (side_flights.py); made on first use
         self.edge_top: np.ndarray | None = None
-        self.stair_close_cells = max(int(round(config.stair_close_m * config.cells_per_metre)), 1)
-        self.inflate_cells = int(math.ceil(config.agent_radius * config.cells_per_metre))
+        self.stair_close_cells = max(
+            int(round(config.storeys.stair_close_m * config.mapping.cells_per_metre)), 1
+        )
+        self.inflate_cells = int(
+            math.ceil(config.embodiment.agent_radius * config.mapping.cells_per_metre)
+        )
         self._kernel = disk(self.inflate_cells)
         self.bounds = [n, -1, n, -1]  # rmin, rmax, cmin, cmax of touched cells
 
@@ -80,19 +84,19 @@ class ObstacleMap:
         side shows (only with storeys known: a 3-D GPS).
         """
         cfg = self.config
-        stride = cfg.depth_stride
+        stride = cfg.mapping.depth_stride
         fwd, left, up, valid = camera_points(depth, intr, stride)
         height = up + camera_height + standing
         # the agent's body band, never below this storey's floor (on the stairs under it, the
         # floor ahead is where it is going, not an obstacle)
-        lo = max(standing, 0.0) + cfg.obstacle_min_height
-        hi = standing + cfg.obstacle_max_height
+        lo = max(standing, 0.0) + cfg.mapping.obstacle_min_height
+        hi = standing + cfg.mapping.obstacle_max_height
         band = valid & (height >= lo) & (height <= hi)
         left_slope, _, _ = pixel_rays(intr, stride)
         scale = np.sqrt(1.0 + left_slope.astype(np.float64) ** 2)
         horizontal = fwd * scale[None, :]  # horizontal distance of each point from the camera
-        below = valid & (height < standing - cfg.obstacle_min_height)
-        if cfg.stairs_from_depth and (bool(band.any()) or bool(below.any())):
+        below = valid & (height < standing - cfg.mapping.obstacle_min_height)
+        if cfg.storeys.stairs_from_depth and (bool(band.any()) or bool(below.any())):
             r, c = self.frame.to_cell(gps[0], gps[1])
             on_flight = self.has_stairs and bool(self.stairs[int(r), int(c)])
             steps = classify_steps(horizontal, height, valid, standing, cfg, on_flight)
@@ -102,12 +106,16 @@ class ObstacleMap:
                 self._mark_stairs(fwd, left, gps, heading, steps.up, STAIRS_UP)
                 self._mark_stairs(fwd, left, gps, heading, steps.down, STAIRS_DOWN)
         edges = None
-        if drops and cfg.stairs_from_depth and abs(standing) <= cfg.drop_floor_tol_m:
+        if (
+            drops
+            and cfg.storeys.stairs_from_depth
+            and abs(standing) <= cfg.storeys.drop_floor_tol_m
+        ):
             floor_height = height - standing  # heights from the floor the agent stands on
             edges = floor_drops(horizontal, floor_height, valid, cfg)
             if np.isfinite(edges).any():
-                self._mark_drops(edges, left_slope, gps, heading, cfg.drop_mark_m)
-            if cfg.floor_holes:
+                self._mark_drops(edges, left_slope, gps, heading, cfg.storeys.drop_mark_m)
+            if cfg.storeys.floor_holes:
                 # a crossing can lie anywhere over the hole, up to its far side: only its own
                 # cell is stairs down (a strip past it could cover the stairwell's far rail)
                 holes = floor_holes(horizontal, floor_height, valid, camera_height, cfg)
@@ -116,7 +124,7 @@ class ObstacleMap:
                     edges = np.fmin(edges, holes)
             if not np.isfinite(edges).any():
                 edges = None
-        if drops and cfg.side_flights and abs(standing) <= cfg.drop_floor_tol_m:
+        if drops and cfg.storeys.side_flights and abs(standing) <= cfg.storeys.drop_floor_tol_m:
             self._mark_top_edges(fwd, left, horizontal, valid, height, gps, heading)
         # obstacles
         x, y = to_agent_frame(fwd[band], left[band], gps, heading)
@@ -130,8 +138,8 @@ class ObstacleMap:
         self.explored[rows[keep], cols[keep]] = 1
         # free range per image column: up to the first obstacle-band point, with occlusion
         hrange = np.where(band, fwd, np.inf).min(axis=0) * scale
-        col_range = np.where(np.isfinite(hrange), hrange, cfg.explore_range_m)
-        col_range = np.minimum(col_range, cfg.explore_range_m)
+        col_range = np.where(np.isfinite(hrange), hrange, cfg.mapping.explore_range_m)
+        col_range = np.minimum(col_range, cfg.mapping.explore_range_m)
         # a column with nothing valid, or whose lowest pixel is invalid, has something nearer
         # than min_depth in front of it (the floor is always in range at the bottom row)
         blind = ~valid.any(axis=0) | ~valid[-1, :]
@@ -178,7 +186,7 @@ class ObstacleMap:
         heading: float,
     ) -> None:
         """Keep the highest top-edge point per cell (a balustrade's climbing top)."""
-        edge = top_edges(horizontal, valid, height, self.config)
+        edge = top_edges(horizontal, valid, height, self.config.storeys.side_flight)
         if not edge.any():
             return
         x, y = to_agent_frame(fwd[edge], left[edge], gps, heading)
@@ -203,7 +211,7 @@ class ObstacleMap:
         cfg = self.config
         cols = np.flatnonzero(np.isfinite(drops))
         az = heading + np.arctan(left_slope.astype(np.float64)[cols])
-        t = np.arange(0.0, depth_m + 1e-9, 0.5 / cfg.cells_per_metre)
+        t = np.arange(0.0, depth_m + 1e-9, 0.5 / cfg.mapping.cells_per_metre)
         dist = drops[cols][:, None] + t[None, :]
         x = gps[0] + dist * np.cos(az)[:, None]
         y = gps[1] + dist * np.sin(az)[:, None]
@@ -273,9 +281,9 @@ class ObstacleMap:
     def mark_blocked(self, gps: np.ndarray, heading: float, ahead_m: float) -> None:
         """A forward step was blocked: put a small obstacle just ahead of the agent."""
         cfg = self.config
-        d = cfg.agent_radius + 0.05
+        d = cfg.embodiment.agent_radius + 0.05
         xs, ys = [], []
-        for lateral in np.linspace(-cfg.agent_radius, cfg.agent_radius, 5):
+        for lateral in np.linspace(-cfg.embodiment.agent_radius, cfg.embodiment.agent_radius, 5):
             xs.append(gps[0] + d * math.cos(heading) - lateral * math.sin(heading))
             ys.append(gps[1] + d * math.sin(heading) + lateral * math.cos(heading))
         rows, cols = self.frame.to_cell(np.array(xs), np.array(ys))

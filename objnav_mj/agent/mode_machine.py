@@ -44,7 +44,7 @@ class ModeMachine:
         self.approach = approach
         self.needs_vlm = needs_vlm  # goal mode also needs the VLM's "found"
         self.mode = Mode.INIT
-        self.init_left = int(math.ceil(360.0 / state.config.turn_angle_deg))
+        self.init_left = int(math.ceil(360.0 / state.config.embodiment.turn_angle_deg))
         self.backup_queue: list[Action] = []
         self.last_success: Action | None = None  # the last action that did what it should
 
@@ -93,7 +93,7 @@ class ModeMachine:
         nav.drop()
         last = self.last_success or Action.TURN_LEFT
         st.turn_dir = TURNS[int(st.rng.integers(2))]
-        self.backup_queue = [last] * st.config.backup_steps
+        self.backup_queue = [last] * st.config.stuck.backup_steps
         st.stuck.reset_window(st.step)
         self.mode = Mode.BACKUP
         return Decision(self._next_backup(gps, heading), Mode.BACKUP, Reason.STUCK, stuck=reason)
@@ -103,7 +103,7 @@ class ModeMachine:
         st = self.state
         action = self.backup_queue.pop(0)
         if action == Action.MOVE_FORWARD and not st.map.is_free_ahead(
-            gps, heading, st.config.forward_step
+            gps, heading, st.config.embodiment.forward_step
         ):
             action = st.turn_dir
         return action

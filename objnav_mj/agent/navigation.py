@@ -39,14 +39,18 @@ class Navigator:
 
     def stale(self) -> bool:
         """No path, a re-plan was requested, or the path is `replan_every` steps old."""
-        return self.path is None or self.force_replan or self.since_plan >= self.config.replan_every
+        return (
+            self.path is None
+            or self.force_replan
+            or self.since_plan >= self.config.planner.replan_every
+        )
 
     def path_blocked(self, omap: ObstacleMap) -> bool:
         """Has a newly seen obstacle landed on the next stretch of the path?"""
         cfg = self.config
         if self.path is None or len(self.path) < 2:
             return False
-        pts = self.path[cfg.path_check_skip_points : cfg.path_check_points]
+        pts = self.path[cfg.planner.path_check_skip_points : cfg.planner.path_check_points]
         if pts.size == 0:
             return False
         rows, cols = omap.frame.to_cell(pts[:, 0], pts[:, 1])

@@ -71,8 +71,8 @@ class PlanGrid:
 def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> PlanGrid:
     """Pool the navigable map around the agent and run Dijkstra from the agent's cell."""
     frame = omap.frame
-    f = max(int(round(config.plan_cell_m * frame.cells_per_metre)), 1)
-    half = int(config.plan_window_m * frame.cells_per_metre / (2 * f)) * f
+    f = max(int(round(config.planner.plan_cell_m * frame.cells_per_metre)), 1)
+    half = int(config.planner.plan_window_m * frame.cells_per_metre / (2 * f)) * f
     ar, ac = frame.to_cell(gps[0], gps[1])
     ar, ac = int(ar), int(ac)
     n = frame.size
@@ -185,13 +185,13 @@ def next_action(
     """
     d = np.hypot(path[:, 0] - gps[0], path[:, 1] - gps[1])
     i = int(np.argmin(d))
-    ahead = np.flatnonzero((np.arange(path.shape[0]) > i) & (d >= config.lookahead_m))
+    ahead = np.flatnonzero((np.arange(path.shape[0]) > i) & (d >= config.planner.lookahead_m))
     j = int(ahead[0]) if ahead.size else path.shape[0] - 1
     tx, ty = path[j]
     if math.hypot(tx - gps[0], ty - gps[1]) < 1e-6:
         return Action.MOVE_FORWARD, i
     err = float(wrap_angle(math.atan2(ty - gps[1], tx - gps[0]) - heading))
-    if abs(err) > math.radians(config.turn_threshold_deg):
+    if abs(err) > math.radians(config.planner.turn_threshold_deg):
         return (Action.TURN_LEFT if err > 0 else Action.TURN_RIGHT), i
     return Action.MOVE_FORWARD, i
 

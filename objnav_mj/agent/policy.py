@@ -80,7 +80,7 @@ class Agent:
             self.state,
             make_strategy(cfg.variant, self.state),
             GoalApproach(self.state),
-            needs_vlm=self.client is not None and cfg.goal_require_vlm,
+            needs_vlm=self.client is not None and cfg.goal.goal_require_vlm,
         )
         self.history: deque[str] = deque(maxlen=max(cfg.action_history_len, 1))
         self.step_records = []
@@ -127,7 +127,7 @@ class Agent:
             storey = storey_of(z, st.storey, cfg)
             if storey != st.storey:
                 self._change_storey(storey)
-            standing = z - st.storey * cfg.storey_height_m
+            standing = z - st.storey * cfg.storeys.storey_height_m
         st.standing = standing
         blocked = self._judge_last_action(gps)
         st.stuck.observe(st.step, gps, blocked)
@@ -228,8 +228,8 @@ class Agent:
         pgps, ph = self.prev_pose
         if self.prev_action == Action.MOVE_FORWARD:
             moved = float(np.hypot(*(gps - pgps)))
-            if moved < self.config.blocked_move_m:
-                self.state.map.mark_blocked(pgps, ph, self.config.forward_step)
+            if moved < self.config.stuck.blocked_move_m:
+                self.state.map.mark_blocked(pgps, ph, self.config.embodiment.forward_step)
                 self.state.navigator.force_replan = True
                 return True
             self.machine.last_success = Action.MOVE_FORWARD

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import SideFlightConfig
 from objnav_mj.agent.frontiers import cells_by_label
 from objnav_mj.agent.geometry import GridFrame
 
@@ -45,7 +45,7 @@ class SideFlight:
         p = np.asarray(self.foot_xy) - u * distance_m + n * 0.45
         return float(p[0]), float(p[1])
 
-    def footprint(self, config: AgentConfig) -> np.ndarray:
+    def footprint(self, config: SideFlightConfig) -> np.ndarray:
         """(4, 2) corners of the strip to mark as stairs up: `side_flight_mark_from_m` to
         `side_flight_mark_width_m` farther across the flight, from its foot up to the highest
         point seen (at most `side_flight_mark_max_m`)."""
@@ -61,7 +61,7 @@ class SideFlight:
 
 
 def top_edges(
-    horizontal: np.ndarray, valid: np.ndarray, height: np.ndarray, config: AgentConfig
+    horizontal: np.ndarray, valid: np.ndarray, height: np.ndarray, config: SideFlightConfig
 ) -> np.ndarray:
     """Strided depth points that are the top edge of something: the point above them in the
     image is out of range or `side_flight_edge_gap_m` farther, and the point is
@@ -80,7 +80,7 @@ def find_side_flights(
     frame: GridFrame,
     window: tuple[int, int, int, int],
     observer_xy: tuple[float, float],
-    config: AgentConfig,
+    config: SideFlightConfig,
 ) -> list[SideFlight]:
     """Flights whose balustrade top edges lie in `window` (r0, r1, c0, c1) of the map."""
     cfg = config
@@ -106,7 +106,7 @@ def find_side_flights(
 
 
 def _fit_flight(
-    xy: np.ndarray, z: np.ndarray, observer_xy: tuple[float, float], cfg: AgentConfig
+    xy: np.ndarray, z: np.ndarray, observer_xy: tuple[float, float], cfg: SideFlightConfig
 ) -> SideFlight | None:
     """The flight of one group of top-edge points, or None when they are not a flight.
 
@@ -150,7 +150,7 @@ def _fit_flight(
 
 
 def _climbing_line(
-    s: np.ndarray, z: np.ndarray, cfg: AgentConfig
+    s: np.ndarray, z: np.ndarray, cfg: SideFlightConfig
 ) -> tuple[float, float, float, float] | None:
     """(slope, intercept, s and z of its lowest inlier bin) of the line through the per-bin
     minima of z along s, refitted twice without bins more than `side_flight_outlier_m` off;

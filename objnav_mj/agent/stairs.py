@@ -48,9 +48,13 @@ def classify_steps(
     """
     cfg = config
     rows, cols = height.shape
-    nbins = int(np.ceil(cfg.explore_range_m / cfg.stair_bin_m)) + 1
-    use = valid & (height <= standing + cfg.stair_max_height_m) & (horizontal < cfg.explore_range_m)
-    b = np.minimum((horizontal / cfg.stair_bin_m).astype(np.int64), nbins - 1)
+    nbins = int(np.ceil(cfg.mapping.explore_range_m / cfg.storeys.stair_bin_m)) + 1
+    use = (
+        valid
+        & (height <= standing + cfg.storeys.stair_max_height_m)
+        & (horizontal < cfg.mapping.explore_range_m)
+    )
+    b = np.minimum((horizontal / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
     col_idx = np.broadcast_to(np.arange(cols)[None, :], (rows, cols))
     profile = np.full((cols, nbins + 1), -np.inf)
     profile[:, 0] = standing  # the agent's own cell
@@ -63,14 +67,18 @@ def classify_steps(
     jump = np.diff(filled, axis=1)  # (cols, nbins): change entering bin k
     # the camera cannot see the floor near its feet: steps going down may hide in a gap of
     # unseen bins, so a fall after a gap may be one rise per `stair_min_run_m` of gap
-    gap_m = (np.arange(1, nbins + 1)[None, :] - last[:, :-1]) * cfg.stair_bin_m
-    max_fall = cfg.stair_max_rise_m * np.maximum(1.0, np.floor(gap_m / cfg.stair_min_run_m))
-    max_rise = max_fall if on_stairs else cfg.stair_max_rise_m
+    gap_m = (np.arange(1, nbins + 1)[None, :] - last[:, :-1]) * cfg.storeys.stair_bin_m
+    max_fall = cfg.storeys.stair_max_rise_m * np.maximum(
+        1.0, np.floor(gap_m / cfg.storeys.stair_min_run_m)
+    )
+    max_rise = max_fall if on_stairs else cfg.storeys.stair_max_rise_m
     ok = (jump <= max_rise) & (jump >= -max_fall)
     walkable = np.logical_and.accumulate(ok, axis=1)
-    rises = np.cumsum(walkable & (jump >= cfg.stair_min_rise_m), axis=1)
-    falls = np.cumsum(walkable & (jump <= -cfg.stair_min_rise_m), axis=1)
-    staircase = (rises[:, -1] >= cfg.stair_min_steps) | (falls[:, -1] >= cfg.stair_min_steps)
+    rises = np.cumsum(walkable & (jump >= cfg.storeys.stair_min_rise_m), axis=1)
+    falls = np.cumsum(walkable & (jump <= -cfg.storeys.stair_min_rise_m), axis=1)
+    staircase = (rises[:, -1] >= cfg.storeys.stair_min_steps) | (
+        falls[:, -1] >= cfg.storeys.stair_min_steps
+    )
     level = filled[:, 1:]  # the surface height of each bin
     # a point is on the staircase when its bin is walkable and it is not far below the
     # bin's surface (the riser face up to the tread, not something under an overhang)
@@ -78,11 +86,11 @@ def classify_steps(
         use
         & staircase[None, :]
         & walkable[col_idx, b]
-        & (height >= level[col_idx, b] - cfg.stair_max_rise_m)
+        & (height >= level[col_idx, b] - cfg.storeys.stair_max_rise_m)
     )
     # from half a rise off the floor: the whole first riser is part of the flight (its foot
     # seen at a glance would otherwise stay an obstacle across the entry)
-    floor = cfg.stair_min_rise_m / 2.0
+    floor = cfg.storeys.stair_min_rise_m / 2.0
     return StepPoints(up=on & (height > floor), down=on & (height < -floor))
 
 
@@ -118,7 +126,7 @@ def floor_drops(
     """
     cfg = config
     rows, cols = height.shape
-    floor = valid & (np.abs(height) <= cfg.drop_floor_tol_m)
+    floor = valid & (np.abs(height) <= cfg.storeys.drop_floor_tol_m)
     # the floor run from the bottom row up (the floor at the camera's feet outwards); its
     # first non-floor pixel must be a hole, and the one after it too
     run = np.argmax(~floor[::-1, :], axis=0)  # floor pixels at the bottom of each column
@@ -129,18 +137,18 @@ def floor_drops(
     r2 = np.clip(top - 2, 0, rows - 1)
     # past the edge: out of range, or something below the floor (the slab's edge, the
     # stairwell's walls seen through the hole): neither a floor going on nor a thing on it
-    below = -cfg.drop_floor_tol_m
+    below = -cfg.storeys.drop_floor_tol_m
     hole1 = ~valid[r1, ci] | (height[r1, ci] < below)
     hole2 = ~valid[r2, ci] | (height[r2, ci] < below)
     edge = horizontal[np.clip(top, 0, rows - 1), ci]
-    drop = (run >= 1) & (top >= 2) & hole1 & hole2 & (edge < cfg.drop_max_m)
+    drop = (run >= 1) & (top >= 2) & hole1 & hole2 & (edge < cfg.storeys.drop_max_m)
     return _enough_columns(drop, edge, cfg)
 
 
 def _enough_columns(hit: np.ndarray, distance: np.ndarray, config: AgentConfig) -> np.ndarray:
     """`distance` where `hit`, NaN elsewhere; all NaN when fewer than `drop_min_columns`
     columns hit (one frame's evidence for a drop or a hole)."""
-    if int(hit.sum()) < config.drop_min_columns:
+    if int(hit.sum()) < config.storeys.drop_min_columns:
         return np.full(hit.shape, np.nan)
     return np.where(hit, distance, np.nan)
 
@@ -164,10 +172,10 @@ def floor_holes(
     Heights are from the agent's floor (only meaningful while it stands on one).
     """
     cfg = config
-    deep = valid & (height < -cfg.hole_min_depth_m)
+    deep = valid & (height < -cfg.storeys.hole_min_depth_m)
     if not deep.any():
         return np.full(height.shape[1], np.nan)
     cross = np.full(height.shape, np.inf)
     cross[deep] = horizontal[deep] * camera_height / (camera_height - height[deep])
     nearest = cross.min(axis=0)
-    return _enough_columns(np.isfinite(nearest) & (nearest < cfg.drop_max_m), nearest, cfg)
+    return _enough_columns(np.isfinite(nearest) & (nearest < cfg.storeys.drop_max_m), nearest, cfg)

@@ -41,4 +41,4 @@ class EpisodeState:
     def on_flight(self) -> bool:
         """Whether the feet are off the storey's floor by more than `stair_commit_m` (on a
         flight of stairs; never without a 3-D GPS, where `standing` stays 0)."""
-        return abs(self.standing) > self.config.stair_commit_m
+        return abs(self.standing) > self.config.storeys.stair_commit_m

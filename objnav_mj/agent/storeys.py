@@ -20,7 +20,7 @@ from objnav_mj.agent.value_map import ValueMap
 def elevation(gps: np.ndarray, config: AgentConfig) -> float | None:
     """The z component of a 3-D GPS reading, or None (2-D GPS, or storeys switched off)."""
     g = np.asarray(gps).reshape(-1)
-    if g.size < 3 or not config.storey_awareness:
+    if g.size < 3 or not config.storeys.storey_awareness:
         return None
     return float(g[2])
 
@@ -28,8 +28,8 @@ def elevation(gps: np.ndarray, config: AgentConfig) -> float | None:
 def storey_of(z: float, current: int, config: AgentConfig) -> int:
     """The storey for elevation z: the nearest one once z is within `storey_snap_m` of its
     floor, else the current one (on the stairs between two floors)."""
-    k = int(round(z / config.storey_height_m))
-    if k != current and abs(z - k * config.storey_height_m) <= config.storey_snap_m:
+    k = int(round(z / config.storeys.storey_height_m))
+    if k != current and abs(z - k * config.storeys.storey_height_m) <= config.storeys.storey_snap_m:
         return k
     return current
 

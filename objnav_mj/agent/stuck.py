@@ -16,7 +16,14 @@ class StuckDetector:
 
     def __init__(self, config: AgentConfig) -> None:
         self.config = config
-        n = max(config.no_progress_steps, config.oscillation_window, config.turn_pattern_len) + 1
+        n = (
+            max(
+                config.stuck.no_progress_steps,
+                config.stuck.oscillation_window,
+                config.stuck.turn_pattern_len,
+            )
+            + 1
+        )
         self.positions: deque[tuple[float, float]] = deque(maxlen=n)
         self.actions: deque[Action] = deque(maxlen=n)
         self.switches: deque[tuple[int, tuple[float, float]]] = deque(maxlen=16)
@@ -42,31 +49,31 @@ class StuckDetector:
         self.actions.clear()
         self.switches.clear()
         self.blocked_run = 0
-        self.quiet_until = step + self.config.backup_steps
+        self.quiet_until = step + self.config.stuck.backup_steps
 
     def check(self, step: int) -> str | None:
         """'blocked', 'no_progress', 'oscillation', 'turn_loop' or None."""
         cfg = self.config
         if step < self.quiet_until:
             return None
-        if self.blocked_run >= cfg.blocked_steps:
+        if self.blocked_run >= cfg.stuck.blocked_steps:
             return "blocked"
-        n = cfg.no_progress_steps
+        n = cfg.stuck.no_progress_steps
         if len(self.positions) > n:
             recent = list(self.positions)[-n - 1 :]
             x0, y0 = recent[0]
             spread = max(math.hypot(x - x0, y - y0) for x, y in recent)
-            if spread < cfg.no_progress_m:
+            if spread < cfg.stuck.no_progress_m:
                 return "no_progress"
-        recent_sw = [xy for s, xy in self.switches if s > step - cfg.oscillation_window]
+        recent_sw = [xy for s, xy in self.switches if s > step - cfg.stuck.oscillation_window]
         back = 0
         for i in range(2, len(recent_sw)):
             a, c = recent_sw[i - 2], recent_sw[i]
-            if math.hypot(a[0] - c[0], a[1] - c[1]) < cfg.blacklist_radius_m:
+            if math.hypot(a[0] - c[0], a[1] - c[1]) < cfg.exploration.blacklist_radius_m:
                 back += 1
-        if back + 1 >= cfg.oscillation_switches:
+        if back + 1 >= cfg.stuck.oscillation_switches:
             return "oscillation"
-        k = cfg.turn_pattern_len
+        k = cfg.stuck.turn_pattern_len
         if len(self.actions) >= k:
             last = list(self.actions)[-k:]
             if all(a in (Action.TURN_LEFT, Action.TURN_RIGHT) for a in last):

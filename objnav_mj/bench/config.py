@@ -25,7 +25,7 @@ from pydantic import (
     model_validator,
 )
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import FLAT_KEY_PATHS, AgentConfig, EmbodimentConfig, nest_flat_keys
 from objnav_mj.bench.failures import FailureConfig
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
 from objnav_mj.sim.config import SimConfig
@@ -34,9 +34,10 @@ from objnav_mj.vlm.config import VLMConfig
 
 Executor = Literal["process", "ray"]
 
-EMBODIMENT_FIELDS: tuple[str, ...] = ("forward_step", "turn_angle_deg", "agent_radius")
+EMBODIMENT_FIELDS: tuple[str, ...] = tuple(EmbodimentConfig.model_fields)
 """Facts about the robot that SimConfig and AgentConfig both carry: the simulator's values are
-the truth, the agent's are copied from them (setting a different `agent.<field>` is an error)."""
+the truth, the agent's are copied from them (setting a different `agent.embodiment.<field>` is
+an error)."""
 
 
 MAX_CONFIG_BYTES = 1024 * 1024
@@ -84,14 +85,16 @@ class RunConfig(BaseModel):
         sim = info.data.get("sim")
         if sim is None:  # sim itself was invalid; that error is reported
             return agent
+        body = agent.embodiment
         for key in EMBODIMENT_FIELDS:
-            sim_value, agent_value = getattr(sim, key), getattr(agent, key)
-            if key in agent.model_fields_set and agent_value != sim_value:
+            sim_value, agent_value = getattr(sim, key), getattr(body, key)
+            if key in body.model_fields_set and agent_value != sim_value:
                 raise ValueError(
-                    f"agent.{key} = {agent_value} disagrees with sim.{key} = {sim_value}; "
-                    f"set sim.{key} only (the agent copies it)"
+                    f"agent.embodiment.{key} = {agent_value} disagrees with sim.{key} = "
+                    f"{sim_value}; set sim.{key} only (the agent copies it)"
                 )
-        return agent.model_copy(update={key: getattr(sim, key) for key in EMBODIMENT_FIELDS})
+        copied = body.model_copy(update={key: getattr(sim, key) for key in EMBODIMENT_FIELDS})
+        return agent.model_copy(update={"embodiment": copied})
 
     @model_validator(mode="after")
     def _label_episode_set(self) -> RunConfig:
@@ -273,6 +276,28 @@ def _check_key(path: list[str], full: str) -> None:
                 raise ConfigError(f"unknown config key {full!r}: {part!r} has no sub-keys")
 
 
+def canonical_key(dotted: str) -> str:
+    """`agent.stop_radius_m` -> `agent.goal.stop_radius_m`: a flat agent key (the form of
+    config files written before the agent's sections) names the field in its section, so it
+    overrides that field whichever form the config file has; other keys are returned as given."""
+    agent, _, rest = dotted.partition(".")
+    if agent == "agent" and rest in FLAT_KEY_PATHS:
+        return ".".join((agent, *FLAT_KEY_PATHS[rest], rest))
+    return dotted
+
+
+def nest_agent_sections(raw: dict[str, Any]) -> dict[str, Any]:
+    """`raw` with its `agent` mapping in the sectioned form (flat keys moved into sections),
+    so dotted overrides and flags land where the file's own settings are."""
+    agent = raw.get("agent")
+    if not isinstance(agent, dict):
+        return raw
+    try:
+        return {**raw, "agent": nest_flat_keys(agent)}
+    except ValueError as exc:
+        raise ConfigError(f"agent: {exc}") from None
+
+
 def deep_set(raw: dict[str, Any], dotted: str, value: Any) -> None:  # noqa: ANN401
     """Set raw[a][b][c] = value for dotted 'a.b.c', creating mappings on the way."""
     parts = dotted.split(".")
@@ -298,6 +323,7 @@ def parse_override(text: str) -> tuple[str, Any]:
         parsed = load_yaml_text(value, f"override {key!r}") if value.strip() else None
     except ConfigError:
         parsed = value
+    key = canonical_key(key)
     _check_key(key.split("."), key)
     return key, parsed
 
@@ -315,9 +341,10 @@ def build_run_config(
         where = f"{config_file}: "
         # validate the file alone first, so a bad key in it is reported against the file
         validate_run_config(raw, where)
+        raw = nest_agent_sections(raw)
     for key, value in (flags or {}).items():
         if value is not None:
-            deep_set(raw, key, value)
+            deep_set(raw, canonical_key(key), value)
     for text in overrides:
         key, value = parse_override(text)
         deep_set(raw, key, value)

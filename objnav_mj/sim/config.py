@@ -8,16 +8,16 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from objnav_mj.constants import (
-    FORWARD_STEP,
-    OBSTACLE_MIN_HEIGHT,
-    TURN_ANGLE_DEG,
     AGENT_HEIGHT,
     AGENT_RADIUS,
     CAMERA_HEIGHT,
+    FORWARD_STEP,
     HFOV_DEG,
     IMAGE_HEIGHT,
     IMAGE_WIDTH,
+    OBSTACLE_MIN_HEIGHT,
     TARGET_CATEGORIES,
+    TURN_ANGLE_DEG,
     vertical_fov,
 )
 from objnav_mj.errors import ObjnavError

@@ -67,7 +67,7 @@ def test_nothing_left_to_explore_starts_a_patrol():
     d = strategy.act(ORIGIN, 0.0, blocked=False)
     assert d.reason == Reason.PATROL and d.action != Action.STOP
     assert state.navigator.num_frontiers == 0 and state.navigator.blacklist_cleared
-    assert math.dist(ORIGIN, strategy.patrol_xy) >= cfg.patrol_min_distance_m - 0.1
+    assert math.dist(ORIGIN, strategy.patrol_xy) >= cfg.exploration.patrol_min_distance_m - 0.1
     assert state.memory.blacklist == []  # a second pass gives every place another chance
     # the patrol target is kept while it is far away
     target = strategy.patrol_xy
@@ -94,7 +94,7 @@ def test_a_lead_is_followed_then_dropped_when_faced_without_confirmation():
     strategy = NearestFrontier(state)
     d = strategy.act(ORIGIN, 0.0, blocked=False)
     assert (d.action, d.reason) == (Action.MOVE_FORWARD, Reason.LEAD)
-    assert math.dist(state.navigator.waypoint, (4.0, 0.0)) <= cfg.lead_radius_m
+    assert math.dist(state.navigator.waypoint, (4.0, 0.0)) <= cfg.goal.lead_radius_m
     # standing close and facing it: the unconfirmed lead is blacklisted
     here = np.array([3.0, 0.0])
     state.navigator.path = np.array([[2.9, 0.0], [3.0, 0.0]])
@@ -120,7 +120,7 @@ def test_random_walk_turns_when_blocked_and_keeps_turning_the_same_way():
     walk = RandomWalk(state)
     d = walk.act(ORIGIN, 0.0, blocked=True)
     assert d.reason == Reason.RANDOM_TURN and d.action == state.turn_dir
-    assert 0 <= walk.turns_left < cfg.random_turn_steps
+    assert 0 <= walk.turns_left < cfg.random_walk.random_turn_steps
     for _ in range(walk.turns_left):
         assert walk.act(ORIGIN, 0.0, blocked=False).action == d.action
     forwards = [walk.act(ORIGIN, 0.0, blocked=False).action for _ in range(200)]

@@ -52,7 +52,7 @@ def test_frontiers_in_a_room_with_an_open_side():
     _wall(m, -2.0, 2.0, 2.0, 2.1)
     _wall(m, -2.1, -2.0, -2.1, 2.1)  # only the +x side is open
     grid = build_plan_grid(m, np.array([0.0, 0.0]), cfg)
-    fr = find_frontiers(grid, cfg.min_frontier_cells)
+    fr = find_frontiers(grid, cfg.exploration.min_frontier_cells)
     assert len(fr) == 1
     f = fr[0]
     assert f.xy[0] == pytest.approx(1.95, abs=0.1)

@@ -41,8 +41,8 @@ def test_in_view_but_one_frame_only_does_not_stop():
 
 def test_near_miss_of_a_trusted_candidate_ends_in_stop():
     cfg = AgentConfig()
-    _, goal = _approach(0.7, votes_for=cfg.goal_trusted_votes)
-    decisions = [goal.act(ORIGIN, 0.0) for _ in range(cfg.goal_near_miss_frames)]
+    _, goal = _approach(0.7, votes_for=cfg.goal.goal_trusted_votes)
+    decisions = [goal.act(ORIGIN, 0.0) for _ in range(cfg.goal.goal_near_miss_frames)]
     assert [d.action for d in decisions] == [Action.TURN_LEFT, Action.TURN_RIGHT, Action.STOP]
     assert decisions[-1].reason == Reason.GOAL_TRUSTED_STOP
     assert {d.reason for d in decisions[:-1]} == {Reason.GOAL_SEARCH}
@@ -68,13 +68,17 @@ def test_a_far_candidate_is_approached_along_a_planned_path():
     d = goal.act(ORIGIN, 0.0)
     assert (d.action, d.reason) == (Action.MOVE_FORWARD, Reason.GOAL_APPROACH)
     end = state.navigator.path[-1]
-    assert 3.0 - AgentConfig().stop_radius_m <= end[0] <= 3.0 - AgentConfig().approach_min_m + 0.1
+    assert (
+        3.0 - AgentConfig().goal.stop_radius_m
+        <= end[0]
+        <= 3.0 - AgentConfig().goal.approach_min_m + 0.1
+    )
 
 
 def test_give_up_after_the_step_budget():
     cfg = AgentConfig()
     state, goal = _approach(3.0, votes_for=2)
-    goal.steps = cfg.goal_give_up_steps
+    goal.steps = cfg.goal.goal_give_up_steps
     assert goal.act(ORIGIN, 0.0) is None
     assert state.memory.xy is None and len(state.memory.blacklist) == 1
 
@@ -101,11 +105,11 @@ def test_approach_cell_keeps_the_documented_distance_ring():
     # the object's seen points: a 1 m wide front face 3 m ahead of the agent
     pts = np.stack([np.full(20, 3.0), np.linspace(-0.5, 0.5, 20)], axis=1)
     grid = build_plan_grid(state.map, ORIGIN, cfg)
-    lo, hi = cfg.approach_min_m, cfg.stop_radius_m - cfg.approach_margin_m
+    lo, hi = cfg.goal.approach_min_m, cfg.goal.stop_radius_m - cfg.goal.approach_margin_m
     cell = approach_cell(grid, pts, lo, hi)
     x, y = grid.to_xy(np.array(cell[0]), np.array(cell[1]))
     d = float(np.min(np.hypot(pts[:, 0] - x, pts[:, 1] - y)))
-    assert cfg.approach_min_m - 0.08 <= d <= cfg.stop_radius_m
+    assert cfg.goal.approach_min_m - 0.08 <= d <= cfg.goal.stop_radius_m
     assert float(x) < 3.0  # on the agent's side, reached by the shortest path
     assert approach_cell(grid, None, lo, hi) is None
 

@@ -71,7 +71,7 @@ def test_a_mask_nearer_than_min_depth_is_one_near_point(small_intr):
     cfg = AgentConfig()
     pts, near = object_points(mask, depth, small_intr, ORIGIN, 0.0, cfg)
     assert near and pts.shape == (1, 2)
-    assert pts[0, 0] == pytest.approx(cfg.near_object_distance_m)
+    assert pts[0, 0] == pytest.approx(cfg.goal.near_object_distance_m)
     small = np.zeros(depth.shape, bool)
     small[0:5, 0:5] = True  # small and without depth: beyond max_depth, no points
     assert object_points(small, depth, small_intr, ORIGIN, 0.0, cfg)[0].shape == (0, 2)
@@ -83,7 +83,7 @@ def test_votes_accumulate_on_the_same_object_and_a_first_sighting_opens_a_lead(s
     bed = _det(depth, "bed", slice(70, 90))
     assert _observe(mem, small_intr, [bed], depth, step=5) is True  # new lead
     assert mem.lead_xy == pytest.approx((2.0, 0.0), abs=0.1)
-    assert mem.lead_until == 5 + AgentConfig().lead_timeout_steps
+    assert mem.lead_until == 5 + AgentConfig().goal.lead_timeout_steps
     assert (mem.confirm, mem.streak, mem.votes_for) == (1, 1, 1)
     assert not mem.triggered(needs_vlm=False)  # one frame decides nothing
     assert _observe(mem, small_intr, [bed], depth, step=6) is False
@@ -109,7 +109,7 @@ def test_missed_frames_reset_the_confirmations_once_the_lead_is_over(small_intr)
     mem = GoalMemory(cfg, "bed")
     depth = _frame(small_intr)
     _observe(mem, small_intr, [_det(depth, "bed", slice(70, 90))], depth, step=0)
-    for step in range(1, cfg.goal_forget_after_missed + 1):
+    for step in range(1, cfg.goal.goal_forget_after_missed + 1):
         _observe(mem, small_intr, [], depth, step=step)
     # the lead expired at step 2, and 3 frames went by without the candidate
     assert mem.confirm == 0 and mem.streak == 0
@@ -183,13 +183,15 @@ def test_median_height_is_the_masks_height_above_the_floor(small_intr):
     depth = _frame(small_intr, 2.0)
     bed = _det(depth, "bed", slice(70, 90))  # rows 40-80: centred on the optical axis
     cfg = AgentConfig()
-    h = median_height(bed.detection.mask, depth, small_intr, 0.88, cfg.depth_stride)
+    h = median_height(bed.detection.mask, depth, small_intr, 0.88, cfg.mapping.depth_stride)
     assert h == pytest.approx(0.88, abs=0.05)
     low = np.zeros(depth.shape, bool)
     low[100:120, 70:90] = True  # the bottom rows look down: lower than the camera
-    h_low = median_height(low, depth, small_intr, 0.88, cfg.depth_stride)
+    h_low = median_height(low, depth, small_intr, 0.88, cfg.mapping.depth_stride)
     assert h_low is not None and h_low < 0.0
-    assert median_height(low, np.zeros_like(depth), small_intr, 0.88, cfg.depth_stride) is None
+    assert (
+        median_height(low, np.zeros_like(depth), small_intr, 0.88, cfg.mapping.depth_stride) is None
+    )
 
 
 @pytest.mark.parametrize(
@@ -208,5 +210,7 @@ def test_a_target_seen_on_another_storey_is_no_candidate(small_intr, eye_height,
     assert lead is taken
     assert (mem.points is not None) is taken and mem.in_view is taken
     assert on_other_storey(None, cfg) is False
-    assert on_other_storey(-cfg.goal_other_storey_margin_m - 0.01, cfg) is True
-    assert on_other_storey(cfg.storey_height_m - cfg.goal_other_storey_margin_m + 0.01, cfg)
+    assert on_other_storey(-cfg.storeys.goal_other_storey_margin_m - 0.01, cfg) is True
+    assert on_other_storey(
+        cfg.storeys.storey_height_m - cfg.storeys.goal_other_storey_margin_m + 0.01, cfg
+    )

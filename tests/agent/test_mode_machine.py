@@ -76,13 +76,13 @@ def test_stuck_starts_a_backup_that_repeats_the_last_success():
     machine.mode = Mode.EXPLORE
     machine.last_success = Action.MOVE_FORWARD
     state.navigator.waypoint = (5.0, 0.0)
-    for _ in range(cfg.blocked_steps):
+    for _ in range(cfg.stuck.blocked_steps):
         state.stuck.observe(state.step, ORIGIN, blocked=True)
     d = _step(state, machine)
     assert (d.mode, d.reason, d.stuck) == (Mode.BACKUP, Reason.STUCK, "blocked")
     assert d.action == Action.MOVE_FORWARD  # the way ahead is free on the map
     assert (5.0, 0.0) in state.navigator.blacklist and state.navigator.waypoint is None
-    rest = [_step(state, machine) for _ in range(cfg.backup_steps - 1)]
+    rest = [_step(state, machine) for _ in range(cfg.stuck.backup_steps - 1)]
     assert all(r.mode == Mode.BACKUP and r.reason == Reason.BACKUP for r in rest)
     after = _step(state, machine)
     assert after.mode == Mode.EXPLORE and after.stuck is None
@@ -94,7 +94,7 @@ def test_a_backup_forward_into_a_known_wall_becomes_a_turn():
     paint(state, 0.3, 0.4, -1.0, 1.0, "obstacle")
     machine.mode = Mode.EXPLORE
     machine.last_success = Action.MOVE_FORWARD
-    for _ in range(cfg.blocked_steps):
+    for _ in range(cfg.stuck.blocked_steps):
         state.stuck.observe(state.step, ORIGIN, blocked=True)
     d = _step(state, machine)
     assert d.stuck == "blocked" and d.action == state.turn_dir
@@ -104,7 +104,7 @@ def test_a_backup_forward_into_a_known_wall_becomes_a_turn():
 def test_the_init_turn_is_not_a_turn_loop():
     cfg = AgentConfig(variant="frontier")
     state, machine = _machine(cfg)
-    turns = math.ceil(360 / cfg.turn_angle_deg)
+    turns = math.ceil(360 / cfg.embodiment.turn_angle_deg)
     ds = [_step(state, machine) for _ in range(turns + 2)]
     assert all(d.stuck is None for d in ds)
 

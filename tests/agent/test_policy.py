@@ -54,7 +54,7 @@ def test_frontier_agent_finds_the_bed_and_stops_near_it(world):
     actions, _ = _run(world, agent, "bed", 300)
     assert actions[-1] == Action.STOP
     bed = world.boxes[-1]
-    assert _dist_to_box(world, bed) <= cfg.stop_radius_m + 0.1
+    assert _dist_to_box(world, bed) <= cfg.goal.stop_radius_m + 0.1
     assert (world.observe("bed").semantic == len(world.boxes) - 1).any()  # in view at STOP
     modes = [r.mode for r in agent.step_records]
     assert modes[0] == "init" and "explore" in modes and modes[-1] == "goal"

@@ -16,6 +16,7 @@ from objnav_mj.agent.synthetic import Box, BoxWorld, two_storey_world
 from objnav_mj.types import Action, CameraIntrinsics
 
 CFG = AgentConfig()
+SIDE = CFG.storeys.side_flight
 RISE, RUN = 0.176, 0.29
 
 
@@ -43,7 +44,7 @@ def _side_line(with_treads: bool = True, with_rail: bool = True, n: int = 10):
 @pytest.mark.parametrize("treads,rail", [(True, True), (True, False), (False, True)])
 def test_a_climbing_line_of_top_edges_is_a_flight_with_its_foot_at_the_bottom(treads, rail):
     xy, z = _side_line(treads, rail)
-    flight = _fit_flight(xy, z, (1.0, -2.0), CFG)
+    flight = _fit_flight(xy, z, (1.0, -2.0), SIDE)
     assert flight is not None
     assert abs(flight.uphill) < 0.05  # up along +x
     assert flight.across == pytest.approx(math.pi / 2, abs=0.05)  # away from the observer
@@ -53,10 +54,10 @@ def test_a_climbing_line_of_top_edges_is_a_flight_with_its_foot_at_the_bottom(tr
 
 def test_the_direction_follows_the_climb_and_the_side_follows_the_observer():
     xy, z = _side_line()
-    flight = _fit_flight(-xy, z, (-1.0, -2.0), CFG)  # rising along -x, seen from y < 0
+    flight = _fit_flight(-xy, z, (-1.0, -2.0), SIDE)  # rising along -x, seen from y < 0
     assert abs(abs(flight.uphill) - math.pi) < 0.05
     assert flight.across == pytest.approx(math.pi / 2, abs=0.05)
-    seen_from_north = _fit_flight(xy, z, (1.0, 2.0), CFG)
+    seen_from_north = _fit_flight(xy, z, (1.0, 2.0), SIDE)
     assert seen_from_north.across == pytest.approx(-math.pi / 2, abs=0.05)
 
 
@@ -72,13 +73,13 @@ def test_the_direction_follows_the_climb_and_the_side_follows_the_observer():
 def test_level_stepped_or_wrong_slope_edges_are_no_flight(z_of_x):
     x = np.arange(0.0, 1.6, 0.05)
     xy = np.stack([x, np.zeros_like(x)], axis=1)
-    assert _fit_flight(xy, z_of_x(x), (0.5, -2.0), CFG) is None
+    assert _fit_flight(xy, z_of_x(x), (0.5, -2.0), SIDE) is None
 
 
 def test_a_wide_group_is_no_flight():
     rng = np.random.default_rng(0)
     xy = rng.uniform(0.0, 2.0, (200, 2))  # a tabletop seen from above, not a line
-    assert _fit_flight(xy, 0.3 + 0.6 * xy[:, 0], (0.0, -2.0), CFG) is None
+    assert _fit_flight(xy, 0.3 + 0.6 * xy[:, 0], (0.0, -2.0), SIDE) is None
 
 
 def test_top_edges_need_something_farther_above():
@@ -86,9 +87,9 @@ def test_top_edges_need_something_farther_above():
     horizontal = np.full((rows, cols), 2.0)
     valid = np.ones((rows, cols), bool)
     height = np.linspace(1.4, 0.2, rows)[:, None].repeat(cols, axis=1)
-    assert not top_edges(horizontal, valid, height, CFG).any()  # one continuous wall
+    assert not top_edges(horizontal, valid, height, SIDE).any()  # one continuous wall
     horizontal[:2] = 4.0  # an object's top at row 2, the far wall above it
-    edges = top_edges(horizontal, valid, height, CFG)
+    edges = top_edges(horizontal, valid, height, SIDE)
     assert edges[2].all() and edges.sum() == cols
 
 
@@ -112,13 +113,13 @@ def test_a_flight_walked_past_on_its_side_is_found_and_marked(intr):
     omap = _side_walk_map(world, poses)
     # seen from the side, the column profiles find no stairs: only the side-flight rule does
     assert not (omap.stairs == STAIRS_UP).any()
-    flights = find_side_flights(omap.edge_top, omap.frame, omap.explored_bounds(), (3.0, 3.5), CFG)
+    flights = find_side_flights(omap.edge_top, omap.frame, omap.explored_bounds(), (3.0, 3.5), SIDE)
     assert len(flights) == 1
     f = flights[0]
     # agent frame: the start pose (1.5, 1.5), heading 0, is the origin
     assert 1.2 < f.foot_xy[0] + 1.5 < 2.6 and 6.6 < f.foot_xy[1] + 1.5 < 7.0
     assert abs(f.uphill) < 0.15 and f.across == pytest.approx(math.pi / 2, abs=0.15)
-    omap.mark_polygon_stairs(f.footprint(CFG), STAIRS_UP)
+    omap.mark_polygon_stairs(f.footprint(SIDE), STAIRS_UP)
     r, c = omap.frame.to_cell(3.0 - 1.5, 7.2 - 1.5)  # on the flight's treads
     assert omap.stairs[r, c] == STAIRS_UP and omap.explored[r, c] and not omap.obstacle[r, c]
 
@@ -140,7 +141,7 @@ def test_furniture_walked_past_is_no_flight(intr):
     omap = _side_walk_map(world, poses)
     assert omap.edge_top is not None and np.isfinite(omap.edge_top).sum() > 20
     assert (
-        find_side_flights(omap.edge_top, omap.frame, omap.explored_bounds(), (3.0, 3.5), CFG) == []
+        find_side_flights(omap.edge_top, omap.frame, omap.explored_bounds(), (3.0, 3.5), SIDE) == []
     )
 
 

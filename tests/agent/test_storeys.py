@@ -211,7 +211,7 @@ def test_the_frontier_agent_climbs_to_the_goal_upstairs():
     bed = next(b for b in world.boxes if b.category == "bed")
     dx = max(bed.x0 - world.pos[0], 0.0, world.pos[0] - bed.x1)
     dy = max(bed.y0 - world.pos[1], 0.0, world.pos[1] - bed.y1)
-    assert math.hypot(dx, dy) <= AgentConfig().stop_radius_m + 0.1
+    assert math.hypot(dx, dy) <= AgentConfig().goal.stop_radius_m + 0.1
 
 
 def _upstairs_world(intr: CameraIntrinsics, x: float, y: float, heading_deg: float) -> BoxWorld:
@@ -308,7 +308,7 @@ def _near_bed(world: BoxWorld) -> bool:
     bed = next(b for b in world.boxes if b.category == "bed")
     dx = max(bed.x0 - world.pos[0], 0.0, world.pos[0] - bed.x1)
     dy = max(bed.y0 - world.pos[1], 0.0, world.pos[1] - bed.y1)
-    return math.hypot(dx, dy) <= AgentConfig().stop_radius_m + 0.1
+    return math.hypot(dx, dy) <= AgentConfig().goal.stop_radius_m + 0.1
 
 
 @pytest.mark.slow
@@ -387,6 +387,6 @@ def test_a_blocked_step_on_a_flight_moves_the_line_away_from_that_side():
     # heading 30 deg left of the axis and blocked: the wall is on the left, the line moves right
     walk.axis = np.array([1.0, 0.0])
     walk.act(np.array([0.5, y0]), math.radians(30.0), blocked=True)
-    assert walk.origin[1] == pytest.approx(y0 - AgentConfig().stair_line_shift_m)
+    assert walk.origin[1] == pytest.approx(y0 - AgentConfig().storeys.stair_line_shift_m)
     walk.act(np.array([0.75, y0]), math.radians(-30.0), blocked=True)
     assert walk.origin[1] == pytest.approx(y0)

@@ -102,7 +102,7 @@ class EpisodeReplay:
         if len(pos) < 3:
             return True, 0.0
         z = float(pos[2]) - float(self.view.episode.start_position[2])
-        return True, z - self.storey * float(self.agent_config.storey_height_m)
+        return True, z - self.storey * float(self.agent_config.storeys.storey_height_m)
 
     def observe(self, info: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """(rgb, depth, gps, compass) at a recorded pose, as the simulator produced them."""
@@ -167,8 +167,8 @@ class EpisodeReplay:
             rgb, depth, gps, compass = self.observe(info)
             knows_storey, standing = self._switch(record, info)
             if prev is not None and prev[0] == "MOVE_FORWARD":
-                if float(np.hypot(*(gps - prev[1]))) < cfg.blocked_move_m:
-                    self.map.mark_blocked(prev[1], prev[2], cfg.forward_step)
+                if float(np.hypot(*(gps - prev[1]))) < cfg.stuck.blocked_move_m:
+                    self.map.mark_blocked(prev[1], prev[2], cfg.embodiment.forward_step)
             self.map.update(depth, self.intrinsics, self.camera_height, gps, compass, standing)
             context = self._context(gps, compass, t, knows_storey)
             map_image = render_map_image(context, size=self.map_size)
