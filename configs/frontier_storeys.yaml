@@ -6,4 +6,5 @@ sim:
   gps_dimensionality: 3
 agent:
   variant: frontier
-  storey_awareness: true
+  storeys:
+    storey_awareness: true

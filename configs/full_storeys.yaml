@@ -5,4 +5,5 @@ sim:
   gps_dimensionality: 3
 agent:
   variant: full
-  storey_awareness: true
+  storeys:
+    storey_awareness: true

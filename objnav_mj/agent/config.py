@@ -579,7 +579,9 @@ class AgentConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     variant: Variant = Field(
-        next(iter(AGENT_VARIANTS)), description="full | frontier | random (objnav_mj/variants.py)"
+        next(iter(AGENT_VARIANTS)),
+        description="the exploration strategy: VLM value map, nearest frontier or random walk "
+        "(objnav_mj/variants.py)",
     )
     # ablation switches (paper Tables 2 and 3) and how the VLM is asked
     prompt_level: PromptLevel = Field("full", description="the prompt's chain of thought")

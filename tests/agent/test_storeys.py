@@ -359,7 +359,7 @@ def test_the_storey_presets_use_the_3d_gps(name):
 
     raw = yaml.safe_load((Path(__file__).parents[2] / "configs" / f"{name}.yaml").read_text())
     assert raw["sim"]["gps_dimensionality"] == 3
-    assert raw["agent"]["storey_awareness"] is (name != "full_no_storeys")
+    assert raw["agent"]["storeys"]["storey_awareness"] is (name != "full_no_storeys")
 
 
 def test_a_drop_whose_far_side_is_a_wall_below_the_floor(intr):
