@@ -38,6 +38,26 @@ def test_fact_defined_once(fact: str):
     assert where == [HOMES.get(fact, "constants.py")], where
 
 
+EMBODIMENT_FACTS = {
+    "forward step": r"(?i)step\w*\s*(:[^=\n]*)?=\s*(Field\(\s*)?0\.25\b",
+    "turn angle": r"(?i)turn\w*\s*(:[^=\n]*)?=\s*(Field\(\s*|math\.radians\(\s*)?30(\.0*)?\b"
+    r"|radians\(\s*30(\.0*)?\s*\)",
+    "horizontal field of view": r"(?<![\w.])79(\.0*)?(?![\w.])",
+    "obstacle band start": r"(?i)obstacle_min_height\s*(:[^=\n]*)?=\s*(Field\(\s*)?0\.15\b"
+    r"|\+ 0\.15 or",
+}
+"""The robot's step, turn, camera HFOV and obstacle band start, as literals: only constants.py
+spells them (code and data files alike, e.g. the prior scorer's table)."""
+
+
+@pytest.mark.parametrize("fact", sorted(EMBODIMENT_FACTS))
+def test_embodiment_literal_only_in_constants(fact: str):
+    pattern = re.compile(EMBODIMENT_FACTS[fact], re.M)
+    files = sorted(p for p in PACKAGE_DIR.rglob("*") if p.suffix in (".py", ".yaml"))
+    where = [p.relative_to(PACKAGE_DIR).as_posix() for p in files if pattern.search(p.read_text())]
+    assert where == ["constants.py"], where
+
+
 def test_cooccurrence_rooms_are_the_room_types_in_words():
     table = yaml.safe_load((PACKAGE_DIR / "vlm" / "cooccurrence.yaml").read_text())
     assert set(table["rooms"]) == {constants.room_words(t) for t in constants.ROOM_TYPES}

@@ -18,8 +18,8 @@ from pathlib import Path
 
 from pydantic import BaseModel, Field, ValidationError
 
-from objnav_mj.constants import TARGET_CATEGORIES
 from objnav_mj.errors import ObjnavError, format_validation_error
+from objnav_mj.scenes.furniture import BUILDERS
 
 METADATA_SCHEMA_VERSION = 1
 V2_KEYS = ("storeys", "stairs")  # top-level keys only v2 scenes write
@@ -27,40 +27,26 @@ V2_KEYS = ("storeys", "stairs")  # top-level keys only v2 scenes write
 OBJECT_GEOM_RE = re.compile(r"^obj(?P<id>\d+)_(?P<rest>[a-z][a-z0-9_]*)$")
 
 
-KNOWN_CATEGORIES: tuple[str, ...] = TARGET_CATEGORIES + (
-    "table",
+NAME_ONLY_CATEGORIES: tuple[str, ...] = (
     "dining_table",
     "coffee_table",
-    "cabinet",
-    "counter",
-    "sink",
-    "bathtub",
-    "shower",
-    "refrigerator",
     "fridge",
-    "stove",
     "oven",
-    "wardrobe",
-    "desk",
-    "shelf",
     "bookshelf",
-    "nightstand",
-    "lamp",
-    "rug",
-    "armchair",
     "dresser",
     "tv_stand",
-    "washing_machine",
-    "mirror",
     "painting",
     "picture",
     "towel",
     "microwave",
-    "bench",
-    "stool",
     "door",
 )
-"""Categories recognised in geom names when a scene has no metadata sidecar (longest wins)."""
+"""Categories no furniture builder makes that hand-made scenes name their geoms after."""
+
+KNOWN_CATEGORIES: tuple[str, ...] = tuple(BUILDERS) + NAME_ONLY_CATEGORIES
+"""Categories recognised in geom names when a scene has no metadata sidecar (longest wins):
+every category the generator builds (its builders' keys, the goal categories first) and the
+name-only ones."""
 
 
 def category_from_name(rest: str, known: set[str]) -> str:

@@ -89,3 +89,18 @@ def test_rug_is_flat_and_not_collidable() -> None:
 def test_unknown_category() -> None:
     with pytest.raises(ValueError, match="unknown furniture category 'piano'"):
         build("piano", np.random.default_rng(0))
+
+
+def test_known_categories_are_the_builders_keys_plus_the_name_only_ones():
+    from objnav_mj.scenes.metadata import (
+        KNOWN_CATEGORIES,
+        NAME_ONLY_CATEGORIES,
+        category_from_name,
+        known_categories,
+    )
+
+    assert KNOWN_CATEGORIES == tuple(BUILDERS) + NAME_ONLY_CATEGORIES
+    assert len(set(KNOWN_CATEGORIES)) == len(KNOWN_CATEGORIES)  # no name both built and name-only
+    assert KNOWN_CATEGORIES[: len(TARGET_CATEGORIES)] == TARGET_CATEGORIES
+    # a built category is recognised whole, not by a shorter known prefix
+    assert category_from_name("picture_frame_0_frame", known_categories()) == "picture_frame"
