@@ -1,6 +1,8 @@
-"""Hand-made episode states for the tests of the policy's parts (no camera needed)."""
+"""Hand-made episode states for the tests of the policy's parts, and the test cameras."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -11,6 +13,13 @@ from objnav_mj.agent.navigation import Navigator
 from objnav_mj.agent.state import EpisodeState
 from objnav_mj.agent.stuck import StuckDetector
 from objnav_mj.agent.value_map import ValueMap
+from objnav_mj.constants import HFOV_DEG
+from objnav_mj.types import CameraIntrinsics
+
+SMALL_INTR = CameraIntrinsics(160, 120, math.radians(HFOV_DEG), 0.5, 5.0)
+"""The benchmark camera's field of view and depth range at 160 x 120 (whole episodes)."""
+INTR = CameraIntrinsics(320, 240, math.radians(HFOV_DEG), 0.5, 5.0)
+"""The same at 320 x 240 (stairs and side-flight geometry need the depth rows)."""
 
 
 def episode_state(config: AgentConfig, target: str = "bed", seed: int = 0) -> EpisodeState:

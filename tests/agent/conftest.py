@@ -1,20 +1,26 @@
-"""Shared fixtures: small intrinsics and the synthetic two-room box world."""
+"""Shared fixtures: camera intrinsics and the synthetic two-room box world."""
 
 from __future__ import annotations
 
-import math
-
 import pytest
+from agent_testkit import INTR, SMALL_INTR
 
-from objnav_mj.agent.synthetic import room_world
+from objnav_mj.agent.synthetic import BoxWorld, room_world
 from objnav_mj.types import CameraIntrinsics
 
 
 @pytest.fixture
 def small_intr() -> CameraIntrinsics:
-    return CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0)
+    """160 x 120: cheap frames for whole episodes."""
+    return SMALL_INTR
 
 
 @pytest.fixture
-def world(small_intr):
+def intr() -> CameraIntrinsics:
+    """320 x 240: enough depth rows for the stairs and side-flight geometry."""
+    return INTR
+
+
+@pytest.fixture
+def box_world(small_intr) -> BoxWorld:
     return room_world(small_intr)

@@ -16,9 +16,9 @@ def _obs(world, heading: float):
     return world.observe("bed")
 
 
-def test_noise_off_reports_every_visible_instance(world):
-    world.pos = np.array([5.5, 5.0])
-    obs = _obs(world, 0.7)
+def test_noise_off_reports_every_visible_instance(box_world):
+    box_world.pos = np.array([5.5, 5.0])
+    obs = _obs(box_world, 0.7)
     det = SemanticDetector(DetectorConfig(kind="gt", noise=False))
     dets = det.detect(obs, np.random.default_rng(0))
     cats = {d.category for d in dets}
@@ -38,9 +38,9 @@ def test_miss_probability_rises_with_distance_and_falls_with_area():
     assert 0.0 <= miss_probability(100.0, 1, cfg) <= cfg.miss_max
 
 
-def test_noise_is_seeded_and_has_confusions_and_false_positives(world):
-    world.pos = np.array([5.5, 5.0])
-    obs = _obs(world, 0.7)
+def test_noise_is_seeded_and_has_confusions_and_false_positives(box_world):
+    box_world.pos = np.array([5.5, 5.0])
+    obs = _obs(box_world, 0.7)
     cfg = DetectorConfig(
         kind="gt_noisy",
         miss_base=0.0,

@@ -48,14 +48,14 @@ def test_init_turn_is_a_full_circle(small_intr):
     assert [r.mode for r in agent.step_records] == ["init"] * 12
 
 
-def test_frontier_agent_finds_the_bed_and_stops_near_it(world):
+def test_frontier_agent_finds_the_bed_and_stops_near_it(box_world):
     cfg = AgentConfig(**SYNTHETIC, variant="frontier")
     agent = make_agent(cfg)
-    actions, _ = _run(world, agent, "bed", 300)
+    actions, _ = _run(box_world, agent, "bed", 300)
     assert actions[-1] == Action.STOP
-    bed = world.boxes[-1]
-    assert _dist_to_box(world, bed) <= cfg.goal.stop_radius_m + 0.1
-    assert (world.observe("bed").semantic == len(world.boxes) - 1).any()  # in view at STOP
+    bed = box_world.boxes[-1]
+    assert _dist_to_box(box_world, bed) <= cfg.goal.stop_radius_m + 0.1
+    assert (box_world.observe("bed").semantic == len(box_world.boxes) - 1).any()  # in view at STOP
     modes = [r.mode for r in agent.step_records]
     assert modes[0] == "init" and "explore" in modes and modes[-1] == "goal"
     reasons = [r.reason for r in agent.step_records]
@@ -64,11 +64,11 @@ def test_frontier_agent_finds_the_bed_and_stops_near_it(world):
     json.dumps([r.to_dict() for r in agent.step_records])
 
 
-def test_full_agent_uses_the_vlm_value_map(world):
+def test_full_agent_uses_the_vlm_value_map(box_world):
     agent = make_agent(
         AgentConfig(**SYNTHETIC, variant="full"), make_backend(VLMConfig(backend="prior"))
     )
-    actions, _ = _run(world, agent, "bed", 300)
+    actions, _ = _run(box_world, agent, "bed", 300)
     recs = agent.step_records
     assert len(agent.exchanges) == len(recs)
     assert [r.vlm_exchange_id for r in recs] == list(range(len(recs)))
@@ -88,12 +88,12 @@ def test_full_agent_uses_the_vlm_value_map(world):
     assert actions[-1] == Action.STOP
 
 
-def test_ablation_switches_reach_the_prompt(world):
+def test_ablation_switches_reach_the_prompt(box_world):
     cfg = AgentConfig(
         variant="full", use_action_history=False, use_map_image=False, prompt_level="none"
     )
     agent = make_agent(cfg, make_backend(VLMConfig(backend="uniform")))
-    _run(world, agent, "bed", 15)
+    _run(box_world, agent, "bed", 15)
     ex = agent.exchanges[-1]
     assert ex["prompt_level"] == "none" and not ex["with_map"] and not ex["with_history"]
     assert len(ex["image_sha256"]) == 1
@@ -121,7 +121,7 @@ def test_exploration_reaches_the_second_room(small_intr):
     assert (x > 3.0).sum() > 400
 
 
-def test_same_seed_same_episode(world, small_intr):
+def test_same_seed_same_episode(box_world, small_intr):
     a1, _ = _run(
         room_world(small_intr), make_agent(AgentConfig(**SYNTHETIC, variant="frontier")), "bed", 80
     )

@@ -7,22 +7,17 @@ import math
 
 import numpy as np
 import pytest
-from agent_testkit import run_until_stop
+from agent_testkit import SMALL_INTR, run_until_stop
 
 from objnav_mj.agent import AgentConfig, make_agent
 from objnav_mj.agent.mapping import STAIRS_UP, ObstacleMap
 from objnav_mj.agent.side_flights import _fit_flight, find_side_flights, top_edges
 from objnav_mj.agent.synthetic import Box, BoxWorld, two_storey_world
-from objnav_mj.types import Action, CameraIntrinsics
+from objnav_mj.types import Action
 
 CFG = AgentConfig()
 SIDE = CFG.storeys.side_flight
 RISE, RUN = 0.176, 0.29
-
-
-@pytest.fixture
-def intr() -> CameraIntrinsics:
-    return CameraIntrinsics(320, 240, math.radians(79.0), 0.5, 5.0)
 
 
 def _side_line(with_treads: bool = True, with_rail: bool = True, n: int = 10):
@@ -148,7 +143,7 @@ def test_furniture_walked_past_is_no_flight(intr):
 def _climbs_from_the_side(side_flights: bool) -> tuple[int, bool]:
     """The frontier agent starts south of the flight facing east, so it sees the flight only
     from its side; (the storey it ends on, whether it stopped at the bed upstairs)."""
-    intr = CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0)
+    intr = SMALL_INTR
     world = two_storey_world(intr)
     world.pos = np.array([5.0, 5.6])
     world.heading = 0.0

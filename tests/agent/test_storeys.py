@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from agent_testkit import episode_state, paint, run_until_stop
+from agent_testkit import SMALL_INTR, episode_state, paint, run_until_stop
 
 from objnav_mj.agent import AgentConfig, make_agent
 from objnav_mj.agent.exploration import FlightWalk, NearestFrontier
@@ -38,11 +38,6 @@ def _footprint(omap: ObstacleMap, x0: float, x1: float, y0: float, y1: float):
     r0, c0 = omap.frame.to_cell(x0, y0)
     r1, c1 = omap.frame.to_cell(x1, y1)
     return slice(int(r0), int(r1) + 1), slice(int(c0), int(c1) + 1)
-
-
-@pytest.fixture
-def intr() -> CameraIntrinsics:
-    return CameraIntrinsics(320, 240, math.radians(79.0), 0.5, 5.0)
 
 
 def _map_of(world: BoxWorld, config: AgentConfig, drops: bool = True) -> ObstacleMap:
@@ -197,7 +192,7 @@ def test_the_map_image_marks_stairs_and_names_the_storey():
 def test_the_frontier_agent_climbs_to_the_goal_upstairs():
     """Two floors, the goal upstairs, the agent at the foot of the flight: the unexplored stairs
     are a frontier, it climbs them, switches to the upper storey's map and finds the bed."""
-    intr = CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0)
+    intr = SMALL_INTR
     world = two_storey_world(intr)
     world.pos = np.array([0.6, 7.3])  # facing the bottom of the flight
     world.__post_init__()
@@ -315,7 +310,7 @@ def _near_bed(world: BoxWorld) -> bool:
 def test_the_frontier_agent_walks_down_to_the_goal_downstairs():
     """Upstairs, the goal downstairs: the drop at the flight's top is a stairs-down frontier,
     the agent walks the flight it cannot see (reason `stairs`) and finds the bed."""
-    world = _upstairs_world(CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0), 10, 7.3, 180)
+    world = _upstairs_world(SMALL_INTR, 10, 7.3, 180)
     action, agent = _run(world, 200)
     reasons = [r.reason for r in agent.step_records]
     assert world.z == pytest.approx(0.0) and agent.state.storey == -1
@@ -327,7 +322,7 @@ def test_the_frontier_agent_walks_down_to_the_goal_downstairs():
 def test_the_frontier_agent_climbs_a_flight_entered_at_an_angle():
     """Started diagonally to the flight (45 deg to every wall), the agent steps onto it at an
     angle; the flight walk takes the flight's axis, not its heading, and reaches the top."""
-    world = two_storey_world(CameraIntrinsics(160, 120, math.radians(79.0), 0.5, 5.0))
+    world = two_storey_world(SMALL_INTR)
     world.pos, world.heading = np.array([3.0, 4.0]), math.radians(45.0)
     world.__post_init__()
     action, agent = _run(world, 400)

@@ -11,8 +11,9 @@ from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.geometry import GridFrame
 from objnav_mj.agent.mapping import FovPatch
 from objnav_mj.agent.value_map import ValueMap, fuse, project_scores, viewing_confidence
+from objnav_mj.constants import HFOV_DEG
 
-FOV = math.radians(79.0)
+FOV = math.radians(HFOV_DEG)
 
 
 def test_viewing_confidence_matches_eq1():

@@ -5,13 +5,8 @@ from __future__ import annotations
 import socket
 
 import pytest
-from click.testing import CliRunner
 
-from objnav_mj.cli import main
-
-
-def invoke(args: list[str]):
-    return CliRunner().invoke(main, args, catch_exceptions=False)
+from tests.testkit import cli
 
 
 def free_port() -> int:
@@ -33,7 +28,7 @@ def free_port() -> int:
 def test_bad_input_exits_2_with_one_line(tmp_path, mini_split, args, needle):
     out = tmp_path / "run"
     extra = [] if "no_such_split" in args else mini_split.overrides()
-    res = invoke(["run", *args, "--out", str(out), *extra])
+    res = cli("run", *args, "--out", str(out), *extra)
     assert res.exit_code == 2, res.output
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and needle in lines[0]
@@ -43,21 +38,19 @@ def test_bad_input_exits_2_with_one_line(tmp_path, mini_split, args, needle):
 def test_unreachable_vlm_server_exits_2_before_creating_the_run_dir(tmp_path, mini_split):
     out = tmp_path / "run"
     url = f"http://127.0.0.1:{free_port()}/v1"
-    res = invoke(
-        [
-            "run",
-            "--split",
-            "mini_v1",
-            "--agent",
-            "full",
-            "--vlm",
-            "openai",
-            "--vlm-base-url",
-            url,
-            "--out",
-            str(out),
-            *mini_split.overrides(),
-        ]
+    res = cli(
+        "run",
+        "--split",
+        "mini_v1",
+        "--agent",
+        "full",
+        "--vlm",
+        "openai",
+        "--vlm-base-url",
+        url,
+        "--out",
+        str(out),
+        *mini_split.overrides(),
     )
     assert res.exit_code == 2
     lines = res.stderr.strip().splitlines()
@@ -68,13 +61,11 @@ def test_unreachable_vlm_server_exits_2_before_creating_the_run_dir(tmp_path, mi
 def test_bad_yaml_config_file_exits_2(tmp_path, mini_split):
     cfg = tmp_path / "c.yaml"
     cfg.write_text("agent:\n  varient: full\n")
-    res = invoke(
-        ["run", "--config", str(cfg), "--out", str(tmp_path / "r"), *mini_split.overrides()]
-    )
+    res = cli("run", "--config", str(cfg), "--out", str(tmp_path / "r"), *mini_split.overrides())
     assert res.exit_code == 2 and "c.yaml" in res.stderr and "'agent.varient'" in res.stderr
     assert not (tmp_path / "r").exists()
 
 
 def test_report_on_a_missing_run_exits_2(tmp_path):
-    res = invoke(["report", str(tmp_path / "nothing")])
+    res = cli("report", str(tmp_path / "nothing"))
     assert res.exit_code == 2 and res.stderr.startswith("error: ")

@@ -14,13 +14,9 @@ from objnav_mj.bench import evaluate
 from objnav_mj.bench.agent_api import AgentFactoryError, BenchAgent
 from objnav_mj.bench.records import RECORD_FIELDS, deterministic_view, read_records, read_step_file
 from objnav_mj.cli import main
+from tests.testkit import FAST, cli
 
-FAST = ("sim.max_steps=40", "sim.width=160", "sim.height=120")
 WANDERER = "examples.depth_wanderer:make_agent"
-
-
-def cli(*args: str):
-    return CliRunner().invoke(main, list(args), catch_exceptions=False)
 
 
 def by_id(run_dir: Path) -> list[dict]:

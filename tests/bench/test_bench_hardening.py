@@ -16,7 +16,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from click.testing import CliRunner
 
 from objnav_mj.bench.config import build_run_config
 from objnav_mj.bench.records import RECORDS_FILE, read_records
@@ -29,13 +28,7 @@ from objnav_mj.bench.rundir import (
     release_run_dir,
 )
 from objnav_mj.bench.runner import RunSummary
-from objnav_mj.cli import main
-
-FAST = ["sim.max_steps=20", "sim.width=160", "sim.height=120"]
-
-
-def run_cli(args: list[str]):
-    return CliRunner().invoke(main, ["run", "--no-progress", *args], catch_exceptions=False)
+from tests.testkit import FAST, SMALL_FRAMES, run_cli
 
 
 def one_line_exit_2(res, needle: str = "") -> str:
@@ -283,8 +276,7 @@ def test_second_run_refused_while_the_first_completes_without_duplicates(tmp_pat
         str(out),
         *mini_split.overrides(),
         "sim.max_steps=150",  # long enough that the second run starts while the first writes
-        "sim.width=160",
-        "sim.height=120",
+        *SMALL_FRAMES,
     ]
     first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
@@ -409,8 +401,7 @@ def test_killing_the_parent_leaves_no_worker(tmp_path, mini_split, sig):
             str(out),
             *mini_split.overrides(),
             "sim.max_steps=400",
-            "sim.width=160",
-            "sim.height=120",
+            *SMALL_FRAMES,
         ],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,

@@ -17,9 +17,10 @@ from click.testing import CliRunner
 
 from objnav_mj.bench.records import read_records
 from objnav_mj.cli import main
+from tests.testkit import SMALL_FRAMES
 
 # long enough episodes that some are in flight when the signal lands
-SLOW = ("sim.max_steps=400", "sim.width=160", "sim.height=120")
+SLOW = ("sim.max_steps=400", *SMALL_FRAMES)
 ARGS = ["--agent", "random", "--split", "mini_v1", "--workers", "2", "--max-episodes", "3"]
 STOP_WITHIN_S = 2.0
 

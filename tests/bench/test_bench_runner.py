@@ -21,13 +21,9 @@ from objnav_mj.bench.config import build_run_config
 from objnav_mj.bench.records import deterministic_view, read_records, read_step_file
 from objnav_mj.bench.runner import run_benchmark
 from objnav_mj.cli import main
+from tests.testkit import FAST, cli, run_cli
 
-FAST = ("sim.max_steps=30", "sim.width=320", "sim.height=240")
 AGENT = ["--agent", "random"]
-
-
-def run_cli(args: list[str]):
-    return CliRunner().invoke(main, ["run", "--no-progress", *args], catch_exceptions=False)
 
 
 def identity(run_dir: Path) -> list[dict]:
@@ -246,7 +242,7 @@ def test_ablate_runs_a_preset_resumably(tmp_path, mini_split):
         "sim.height=240",
         *mini_split.overrides(),
     ]
-    res = CliRunner().invoke(main, args, catch_exceptions=False)
+    res = cli(*args)
     assert res.exit_code == 0, res.output
     for name in ("frontier", "random"):
         assert len(read_records(tmp_path / "abl" / name)) == 2
@@ -257,7 +253,7 @@ def test_ablate_runs_a_preset_resumably(tmp_path, mini_split):
     table = (tmp_path / "abl" / "baselines.csv").read_text()
     assert "Frontier" in table and "Random" in table
     mtime = (tmp_path / "abl" / "random" / "episodes.jsonl").stat().st_mtime_ns
-    res = CliRunner().invoke(main, args, catch_exceptions=False)  # resume: nothing to do
+    res = cli(*args)  # resume: nothing to do
     assert res.exit_code == 0
     assert (tmp_path / "abl" / "random" / "episodes.jsonl").stat().st_mtime_ns == mtime
 

@@ -14,14 +14,8 @@ from objnav_mj.episodes.sampling import (
 from objnav_mj.episodes.schema import episodes_to_bytes
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.config import SimConfig
-from objnav_mj.sim.world import World
 
 SCENE = Path(__file__).parents[1] / "sim" / "data" / "two_rooms.xml"
-
-
-@pytest.fixture(scope="module")
-def world():
-    return World(SCENE, SimConfig())
 
 
 def test_starts_are_valid_and_categories_balanced(world):

@@ -10,8 +10,6 @@ from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_go
 from objnav_mj.episodes.sampling_v2 import SamplingConfigV2, sample_scene_episodes_v2
 from objnav_mj.episodes.schema import episodes_to_bytes
 from objnav_mj.sim.collision import agent_collides
-from objnav_mj.sim.config import SimConfig
-from objnav_mj.sim.world import World
 
 SCENE = Path(__file__).parents[1] / "sim" / "data" / "house_two_storey.xml"
 SCENE_ID = "data/house_two_storey.xml"
@@ -20,30 +18,27 @@ FAST = SamplingConfigV2(check_plan=False)
 
 
 @pytest.fixture(scope="module")
-def world():
-    return World(SCENE, SimConfig())
-
-
-@pytest.fixture(scope="module")
-def episodes(world):
-    return sample_scene_episodes_v2(world, SCENE_ID, 5, np.random.default_rng(3), FAST)
+def episodes(two_storey_world):
+    return sample_scene_episodes_v2(two_storey_world, SCENE_ID, 5, np.random.default_rng(3), FAST)
 
 
 @pytest.mark.slow
-def test_v2_rules_hold_on_every_episode(world, episodes):
+def test_v2_rules_hold_on_every_episode(two_storey_world, episodes):
     assert len(episodes) == 5
     for ep in episodes:
         x, y, z = ep.start_position
         ids = [g.instance_id for g in ep.goals]
         assert ep.info["geodesic_distance"] >= 3.0
         assert z in (0.0, 3.0)  # on a storey's floor, not on the stairs
-        assert not agent_collides(world.scene, x, y, 0.0, z)
-        assert not goal_visible_from_start(world, (x, y, z), ids)
-        assert not start_room_has_goal(world, (x, y), world.storey_of(z), ids)
-        geo = world.geodesic(world.category_field(ep.object_category), np.array([x, y]), z)
+        assert not agent_collides(two_storey_world.scene, x, y, 0.0, z)
+        assert not goal_visible_from_start(two_storey_world, (x, y, z), ids)
+        assert not start_room_has_goal(two_storey_world, (x, y), two_storey_world.storey_of(z), ids)
+        geo = two_storey_world.geodesic(
+            two_storey_world.category_field(ep.object_category), np.array([x, y]), z
+        )
         assert geo == pytest.approx(ep.info["geodesic_distance"], abs=0.06)
-        goal_storeys = {world.instance_storey(i) for i in ids}
-        assert ep.info["cross_storey"] == float(world.storey_of(z) not in goal_storeys)
+        goal_storeys = {two_storey_world.instance_storey(i) for i in ids}
+        assert ep.info["cross_storey"] == float(two_storey_world.storey_of(z) not in goal_storeys)
     # two of five start on the storey without any goal instance (40%)
     assert sum(ep.info["cross_storey"] for ep in episodes) == 2
     # categories: the single-instance ones come first, no category twice in 5 episodes
@@ -52,26 +47,28 @@ def test_v2_rules_hold_on_every_episode(world, episodes):
 
 
 @pytest.mark.slow
-def test_v2_sampling_is_deterministic(world, episodes):
-    again = sample_scene_episodes_v2(world, SCENE_ID, 5, np.random.default_rng(3), FAST)
+def test_v2_sampling_is_deterministic(two_storey_world, episodes):
+    again = sample_scene_episodes_v2(two_storey_world, SCENE_ID, 5, np.random.default_rng(3), FAST)
     assert episodes_to_bytes(again) == episodes_to_bytes(episodes)
 
 
-def test_visibility_check_sees_a_goal_in_plain_view(world):
+def test_visibility_check_sees_a_goal_in_plain_view(two_storey_world):
     """The check can fail: from the middle of the living room the sofa and tv are in view."""
-    sofa = world.instances_of("sofa")
-    assert goal_visible_from_start(world, (6.0, 3.5, 0.0), sofa)
+    sofa = two_storey_world.instances_of("sofa")
+    assert goal_visible_from_start(two_storey_world, (6.0, 3.5, 0.0), sofa)
     # the bed upstairs is not visible from the ground floor
-    assert not goal_visible_from_start(world, (6.0, 3.5, 0.0), world.instances_of("bed"))
+    assert not goal_visible_from_start(
+        two_storey_world, (6.0, 3.5, 0.0), two_storey_world.instances_of("bed")
+    )
 
 
 @pytest.mark.slow
-def test_v2_sampler_follows_the_category_plan(world):
+def test_v2_sampler_follows_the_category_plan(two_storey_world):
     """A house's planned categories are the ones its episodes get (repeats included), and the
     cross-storey episodes take the planned categories whose instances share one storey."""
     plan = ["sofa", "sofa", "bed", "tv_monitor", "plant"]
     episodes = sample_scene_episodes_v2(
-        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan
+        two_storey_world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan
     )
     assert sorted(e.object_category for e in episodes) == sorted(plan)
     assert sum(e.info["cross_storey"] for e in episodes) == 2
@@ -79,12 +76,18 @@ def test_v2_sampler_follows_the_category_plan(world):
 
 
 @pytest.mark.slow
-def test_v2_sampler_falls_back_to_the_rarest_planned_category(world):
+def test_v2_sampler_falls_back_to_the_rarest_planned_category(two_storey_world):
     """A planned category without instances here is replaced by the split's rarest one."""
     plan = ["sofa", "bathtub", "bed", "tv_monitor", "plant"]
     rarest = ["toilet", "chair", "plant", "bed", "tv_monitor", "sofa"]
     episodes = sample_scene_episodes_v2(
-        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan, rarest_first=rarest
+        two_storey_world,
+        SCENE_ID,
+        5,
+        np.random.default_rng(5),
+        FAST,
+        planned=plan,
+        rarest_first=rarest,
     )
     got = Counter(e.object_category for e in episodes)
     assert got["toilet"] == 1 and got["sofa"] == 1 and got["bed"] == 1
@@ -131,7 +134,7 @@ def test_strata_weights_must_match_the_strata():
 
 
 @pytest.mark.slow
-def test_v2_sampler_takes_its_planned_strata(world):
+def test_v2_sampler_takes_its_planned_strata(two_storey_world):
     """Given the split's strata for this house, episode j starts in stratum planned[j], or in a
     shorter one when its category has no valid start there (the relaxation order). Same-storey
     starts here lie 3-9 m from a goal (cross-storey ones further, so they are left out)."""
@@ -140,7 +143,7 @@ def test_v2_sampler_takes_its_planned_strata(world):
     )
     planned = [0, 0, 1, 1, 2]
     episodes = sample_scene_episodes_v2(
-        world, SCENE_ID, 5, np.random.default_rng(4), cfg, planned_strata=planned
+        two_storey_world, SCENE_ID, 5, np.random.default_rng(4), cfg, planned_strata=planned
     )
     assert [e.episode_id[-1] for e in episodes] == list("01234")
     exact = 0
@@ -152,14 +155,20 @@ def test_v2_sampler_takes_its_planned_strata(world):
 
 
 @pytest.mark.slow
-def test_off_plan_fallback_prefers_a_single_instance_category(world):
+def test_off_plan_fallback_prefers_a_single_instance_category(two_storey_world):
     """When no planned category is left for a slot, a category the house holds once comes
     before a rarer one it holds twice (chair: two instances here), so the split keeps the
     single-instance share its plan made."""
     plan = ["sofa", "bathtub", "bed", "tv_monitor", "plant"]
     rarest = ["chair", "toilet", "plant", "bed", "tv_monitor", "sofa"]
     episodes = sample_scene_episodes_v2(
-        world, SCENE_ID, 5, np.random.default_rng(5), FAST, planned=plan, rarest_first=rarest
+        two_storey_world,
+        SCENE_ID,
+        5,
+        np.random.default_rng(5),
+        FAST,
+        planned=plan,
+        rarest_first=rarest,
     )
     got = Counter(e.object_category for e in episodes)
     assert got["toilet"] == 1 and got["chair"] == 0

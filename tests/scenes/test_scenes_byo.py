@@ -15,12 +15,9 @@ from click.testing import CliRunner
 
 from objnav_mj.cli import main
 from objnav_mj.scenes.validate import validate_scene
+from tests.testkit import cli
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "byo_scene"
-
-
-def cli(*args: str):
-    return CliRunner().invoke(main, list(args), catch_exceptions=False)
 
 
 @pytest.fixture()

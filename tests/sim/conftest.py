@@ -1,4 +1,5 @@
-"""Shared fixtures: the hand-written two-room scene, a world and an env on it."""
+"""Shared fixtures: episodes and an env on the hand-written two-room scene (its world: the
+root conftest)."""
 
 from __future__ import annotations
 
@@ -8,22 +9,10 @@ import numpy as np
 import pytest
 
 from objnav_mj.episodes.sampling import sample_scene_episodes
-from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.env import ObjectNavEnv
-from objnav_mj.sim.world import World
 
 DATA = Path(__file__).parent / "data"
 SCENE_ID = "data/two_rooms.xml"
-
-
-@pytest.fixture(scope="session")
-def sim_config() -> SimConfig:
-    return SimConfig()
-
-
-@pytest.fixture(scope="session")
-def world(sim_config) -> World:
-    return World(DATA / "two_rooms.xml", sim_config)
 
 
 @pytest.fixture(scope="session")

@@ -28,8 +28,8 @@ STAIR_Y = 0.7  # centre line of the staircase, which climbs along +x from x = 1.
 
 
 @pytest.fixture(scope="module")
-def two() -> World:
-    return World(XML, SimConfig())
+def two(two_storey_world: World) -> World:
+    return two_storey_world
 
 
 @pytest.fixture(scope="module")

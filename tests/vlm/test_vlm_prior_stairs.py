@@ -11,6 +11,7 @@ from importlib.resources import files
 import numpy as np
 import pytest
 
+from objnav_mj.constants import HFOV_DEG
 from objnav_mj.vlm import PerceptionContext, VLMRequest, parse_response
 from objnav_mj.vlm.backends.prior import CooccurrenceTable, PriorBackend, stairs_in_thirds
 from objnav_mj.vlm.map_image import FREE, OBSTACLE, STAIRS
@@ -59,10 +60,10 @@ def _scores(ctx: PerceptionContext, table: CooccurrenceTable | None = None) -> d
 
 def test_stairs_are_found_in_the_third_they_lie_in():
     ctx = _ctx(_stairs_ahead())
-    shares = stairs_in_thirds(ctx, 79.0, 4.0, 5)
+    shares = stairs_in_thirds(ctx, HFOV_DEG, 4.0, 5)
     assert shares["center"] == 1.0 and shares["left"] <= 0.2 and shares["right"] <= 0.2
     turned = dataclasses.replace(ctx, agent_heading=-math.radians(26.0))  # stairs to the left
-    shares = stairs_in_thirds(turned, 79.0, 4.0, 5)
+    shares = stairs_in_thirds(turned, HFOV_DEG, 4.0, 5)
     assert shares["left"] > 0 and shares["right"] == 0.0
 
 
@@ -70,7 +71,7 @@ def test_stairs_are_found_in_the_third_they_lie_in():
     "grid", [_stairs_ahead(at_cells=100), _stairs_ahead(wall_before=True)], ids=["far", "walled"]
 )
 def test_stairs_too_far_or_behind_a_wall_are_not_seen(grid):
-    assert stairs_in_thirds(_ctx(grid), 79.0, 4.0, 5)["center"] == 0.0
+    assert stairs_in_thirds(_ctx(grid), HFOV_DEG, 4.0, 5)["center"] == 0.0
 
 
 def test_weighted_stairs_ahead_raise_forward_when_storeys_are_known(tmp_path):
