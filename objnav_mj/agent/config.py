@@ -606,7 +606,8 @@ class AgentConfig(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _flat_into_sections(cls, raw: object) -> object:
-        """Config files written before the sections (flat `stop_radius_m: 0.9`) still load."""
+        """A flat mapping (`stop_radius_m: 0.9`, as run configs without sections have) loads
+        into the sections."""
         return nest_flat_keys(raw) if isinstance(raw, dict) else raw
 
     @model_validator(mode="after")

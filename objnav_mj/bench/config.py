@@ -277,9 +277,9 @@ def _check_key(path: list[str], full: str) -> None:
 
 
 def canonical_key(dotted: str) -> str:
-    """`agent.stop_radius_m` -> `agent.goal.stop_radius_m`: a flat agent key (the form of
-    config files written before the agent's sections) names the field in its section, so it
-    overrides that field whichever form the config file has; other keys are returned as given."""
+    """`agent.stop_radius_m` -> `agent.goal.stop_radius_m`: a flat agent key names the field in
+    its section, so it overrides that field whether the config file is flat or sectioned;
+    other keys are returned as given."""
     agent, _, rest = dotted.partition(".")
     if agent == "agent" and rest in FLAT_KEY_PATHS:
         return ".".join((agent, *FLAT_KEY_PATHS[rest], rest))
