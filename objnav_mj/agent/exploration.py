@@ -118,7 +118,7 @@ class FrontierExploration(ExplorationStrategy):
         ]
         self.rank(frontiers, grid)
         nav.num_frontiers = len(frontiers)
-        chosen = select_waypoint(frontiers, nav.waypoint, cfg)
+        chosen = select_waypoint(frontiers, nav.waypoint, cfg.exploration)
         if chosen is None:
             nav.waypoint, nav.waypoint_value, nav.path = None, None, None
             if cfg.exploration.patrol_when_explored and nav.blacklist_cleared:
@@ -316,7 +316,7 @@ class FlightWalk:
             ),
             self.axis,
         )
-        action, _ = next_action(ahead, gps, heading, cfg)
+        action, _ = next_action(ahead, gps, heading, cfg.planner)
         return action
 
     def stop(self) -> None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import PlannerConfig
 from objnav_mj.agent.mapping import ObstacleMap
 from objnav_mj.agent.planner import PlanGrid, build_plan_grid, next_action
 from objnav_mj.types import Action
@@ -20,7 +20,7 @@ XY = tuple[float, float]
 class Navigator:
     """Waypoint, path and re-planning state of one episode."""
 
-    def __init__(self, config: AgentConfig) -> None:
+    def __init__(self, config: PlannerConfig) -> None:
         self.config = config
         self.path: np.ndarray | None = None  # (N, 2) agent-frame xy
         self.waypoint: XY | None = None
@@ -39,18 +39,14 @@ class Navigator:
 
     def stale(self) -> bool:
         """No path, a re-plan was requested, or the path is `replan_every` steps old."""
-        return (
-            self.path is None
-            or self.force_replan
-            or self.since_plan >= self.config.planner.replan_every
-        )
+        return self.path is None or self.force_replan or self.since_plan >= self.config.replan_every
 
     def path_blocked(self, omap: ObstacleMap) -> bool:
         """Has a newly seen obstacle landed on the next stretch of the path?"""
         cfg = self.config
         if self.path is None or len(self.path) < 2:
             return False
-        pts = self.path[cfg.planner.path_check_skip_points : cfg.planner.path_check_points]
+        pts = self.path[cfg.path_check_skip_points : cfg.path_check_points]
         if pts.size == 0:
             return False
         rows, cols = omap.frame.to_cell(pts[:, 0], pts[:, 1])

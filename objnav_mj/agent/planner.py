@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 from skimage.graph import MCP_Geometric
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import PlannerConfig
 from objnav_mj.agent.frontiers import Frontier, choose_waypoint, frontier_mask, group_frontiers
 from objnav_mj.agent.mapping import ObstacleMap
 from objnav_mj.constants import wrap_angle
@@ -68,11 +68,11 @@ class PlanGrid:
         return np.stack([x, y], axis=1)
 
 
-def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> PlanGrid:
+def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: PlannerConfig) -> PlanGrid:
     """Pool the navigable map around the agent and run Dijkstra from the agent's cell."""
     frame = omap.frame
-    f = max(int(round(config.planner.plan_cell_m * frame.cells_per_metre)), 1)
-    half = int(config.planner.plan_window_m * frame.cells_per_metre / (2 * f)) * f
+    f = max(int(round(config.plan_cell_m * frame.cells_per_metre)), 1)
+    half = int(config.plan_window_m * frame.cells_per_metre / (2 * f)) * f
     ar, ac = frame.to_cell(gps[0], gps[1])
     ar, ac = int(ar), int(ac)
     n = frame.size
@@ -177,7 +177,7 @@ def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
 
 
 def next_action(
-    path: np.ndarray, gps: np.ndarray, heading: float, config: AgentConfig
+    path: np.ndarray, gps: np.ndarray, heading: float, config: PlannerConfig
 ) -> tuple[Action, int]:
     """Pure pursuit on a path: turn towards the look-ahead point, else step forward.
 
@@ -185,13 +185,13 @@ def next_action(
     """
     d = np.hypot(path[:, 0] - gps[0], path[:, 1] - gps[1])
     i = int(np.argmin(d))
-    ahead = np.flatnonzero((np.arange(path.shape[0]) > i) & (d >= config.planner.lookahead_m))
+    ahead = np.flatnonzero((np.arange(path.shape[0]) > i) & (d >= config.lookahead_m))
     j = int(ahead[0]) if ahead.size else path.shape[0] - 1
     tx, ty = path[j]
     if math.hypot(tx - gps[0], ty - gps[1]) < 1e-6:
         return Action.MOVE_FORWARD, i
     err = float(wrap_angle(math.atan2(ty - gps[1], tx - gps[0]) - heading))
-    if abs(err) > math.radians(config.planner.turn_threshold_deg):
+    if abs(err) > math.radians(config.turn_threshold_deg):
         return (Action.TURN_LEFT if err > 0 else Action.TURN_RIGHT), i
     return Action.MOVE_FORWARD, i
 

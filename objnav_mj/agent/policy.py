@@ -72,7 +72,7 @@ class Agent:
             rng=np.random.default_rng(seed),
             map=omap,
             values=values,
-            navigator=Navigator(cfg),
+            navigator=Navigator(cfg.planner),
             memory=GoalMemory(cfg, self.goal),
             stuck=StuckDetector(cfg),
         )

@@ -7,7 +7,7 @@ import math
 import cv2
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import ExplorationConfig
 from objnav_mj.agent.frontiers import Frontier
 
 
@@ -37,7 +37,7 @@ def is_blacklisted(xy: tuple[float, float], blacklist: list[tuple[float, float]]
 def select_waypoint(
     frontiers: list[Frontier],
     previous_xy: tuple[float, float] | None,
-    config: AgentConfig,
+    config: ExplorationConfig,
 ) -> Frontier | None:
     """SelectExplorationWaypoint.
 
@@ -50,7 +50,7 @@ def select_waypoint(
         return None
     ranked = sorted(frontiers, key=lambda f: (-f.value, f.distance))
     best = ranked[0].value
-    ties = [f for f in ranked if f.value >= best - config.exploration.value_tie_margin]
+    ties = [f for f in ranked if f.value >= best - config.value_tie_margin]
     proposal = min(ties, key=lambda f: f.distance)
     if previous_xy is None:
         return proposal
@@ -59,8 +59,8 @@ def select_waypoint(
         key=lambda f: math.hypot(f.xy[0] - previous_xy[0], f.xy[1] - previous_xy[1]),
     )
     gap = math.hypot(same.xy[0] - previous_xy[0], same.xy[1] - previous_xy[1])
-    if gap > config.exploration.blacklist_radius_m + 0.5:
+    if gap > config.blacklist_radius_m + 0.5:
         return proposal
-    if proposal.value > same.value + config.exploration.hysteresis_margin:
+    if proposal.value > same.value + config.hysteresis_margin:
         return proposal
     return same

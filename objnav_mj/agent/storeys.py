@@ -45,7 +45,7 @@ class StoreyMaps:
         """The maps of a storey, new and empty on the first visit."""
         if storey not in self._maps:
             omap = ObstacleMap(self.config)
-            self._maps[storey] = (omap, ValueMap(self.config, omap.frame))
+            self._maps[storey] = (omap, ValueMap(self.config.value_map, omap.frame))
         return self._maps[storey]
 
     @property

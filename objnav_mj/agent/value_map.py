@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import ValueMapConfig
 from objnav_mj.agent.geometry import GridFrame
 from objnav_mj.agent.mapping import FovPatch
 from objnav_mj.constants import SCORE_KEYS, wrap_angle
@@ -92,11 +92,11 @@ def project_scores(
 class ValueMap:
     """V and C over the agent's grid, fused per Algorithm 1."""
 
-    def __init__(self, config: AgentConfig, frame: GridFrame) -> None:
+    def __init__(self, config: ValueMapConfig, frame: GridFrame) -> None:
         self.config = config
         self.frame = frame
         n = frame.size
-        self.value = np.full((n, n), config.value_map.value_init, np.float32)
+        self.value = np.full((n, n), config.value_init, np.float32)
         self.conf = np.zeros((n, n), np.float32)
 
     def update(
@@ -117,7 +117,7 @@ class ValueMap:
             return 0
         clean = {k: float(np.clip(scores[k], 0.0, 1.0)) for k in SCORE_KEYS}
         h, w = patch.mask.shape
-        if cfg.value_map.score_projection == "four_sectors" and explored is not None:
+        if cfg.score_projection == "four_sectors" and explored is not None:
             sel = patch.mask | (explored[patch.r0 : patch.r0 + h, patch.c0 : patch.c0 + w] > 0)
         else:
             sel = patch.mask
@@ -132,17 +132,15 @@ class ValueMap:
         dist = np.hypot(dx, dy)
         rel = wrap_angle(np.arctan2(dy, dx) - patch.heading)
         in_fov = patch.mask[rr, cc] & (np.abs(rel) <= fov / 2.0)
-        conf = viewing_confidence(dist, rel, fov, cfg.value_map.value_decay)
-        if cfg.value_map.score_projection == "four_sectors":
-            out_conf = cfg.value_map.out_of_view_conf * np.exp(-cfg.value_map.value_decay * dist)
+        conf = viewing_confidence(dist, rel, fov, cfg.value_decay)
+        if cfg.score_projection == "four_sectors":
+            out_conf = cfg.out_of_view_conf * np.exp(-cfg.value_decay * dist)
             conf = np.where(in_fov, conf, out_conf)
-        conf = np.where(dist <= cfg.value_map.value_range_m, conf, 0.0)
-        v_new = project_scores(clean, rel, fov, cfg.value_map.score_projection)
+        conf = np.where(dist <= cfg.value_range_m, conf, 0.0)
+        v_new = project_scores(clean, rel, fov, cfg.score_projection)
         keep = conf > 1e-4
         rows, cols, conf, v_new = rows[keep], cols[keep], conf[keep], v_new[keep]
-        v, c = fuse(
-            self.value[rows, cols], self.conf[rows, cols], v_new, conf, cfg.value_map.fuse_eps
-        )
+        v, c = fuse(self.value[rows, cols], self.conf[rows, cols], v_new, conf, cfg.fuse_eps)
         self.value[rows, cols] = v
         self.conf[rows, cols] = c
         return int(rows.size)

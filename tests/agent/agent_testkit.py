@@ -29,8 +29,8 @@ def episode_state(config: AgentConfig, target: str = "bed", seed: int = 0) -> Ep
         config=config,
         rng=np.random.default_rng(seed),
         map=omap,
-        values=ValueMap(config, omap.frame),
-        navigator=Navigator(config),
+        values=ValueMap(config.value_map, omap.frame),
+        navigator=Navigator(config.planner),
         memory=GoalMemory(config, target),
         stuck=StuckDetector(config),
     )

@@ -51,7 +51,7 @@ def test_frontiers_in_a_room_with_an_open_side():
     _wall(m, -2.0, 2.0, -2.1, -2.0)
     _wall(m, -2.0, 2.0, 2.0, 2.1)
     _wall(m, -2.1, -2.0, -2.1, 2.1)  # only the +x side is open
-    grid = build_plan_grid(m, np.array([0.0, 0.0]), cfg)
+    grid = build_plan_grid(m, np.array([0.0, 0.0]), cfg.planner)
     fr = find_frontiers(grid, cfg.exploration.min_frontier_cells)
     assert len(fr) == 1
     f = fr[0]
@@ -67,7 +67,7 @@ def test_plan_goes_through_the_door():
     _wall(m, 0.0, 0.1, -3.0, 1.0)  # a wall at x = 0 with a door y in [1, 2]
     _wall(m, 0.0, 0.1, 2.0, 3.0)
     start = np.array([-1.5, -1.5])
-    grid = build_plan_grid(m, start, cfg)
+    grid = build_plan_grid(m, start, cfg.planner)
     goal = grid.to_cell(1.5, -1.5)
     assert np.isfinite(grid.dist[goal])
     path = grid.path_to(goal)
@@ -75,10 +75,10 @@ def test_plan_goes_through_the_door():
     assert 1.0 < crossing[1] < 2.0
     assert grid.dist[goal] > 2 * math.hypot(1.5, 1.0)  # the detour, not the straight line
     # pure pursuit: facing away from the path's first leg turns; facing along it goes forward
-    a_away, _ = next_action(path, start, math.pi, cfg)
+    a_away, _ = next_action(path, start, math.pi, cfg.planner)
     assert a_away in (Action.TURN_LEFT, Action.TURN_RIGHT)
     d = path[min(8, len(path) - 1)] - start
-    a_along, _ = next_action(path, start, math.atan2(d[1], d[0]), cfg)
+    a_along, _ = next_action(path, start, math.atan2(d[1], d[0]), cfg.planner)
     assert a_along == Action.MOVE_FORWARD
 
 
@@ -92,14 +92,14 @@ def test_select_waypoint_value_first_then_distance_then_hysteresis():
     near_ok = _fr(0.78, 2.0, (0.0, 2.0))
     bad = _fr(0.3, 0.5, (0.5, 0.0))
     # value first; within the tie margin the nearer one wins
-    assert select_waypoint([far_good, near_ok, bad], None, cfg) is near_ok
+    assert select_waypoint([far_good, near_ok, bad], None, cfg.exploration) is near_ok
     cfg2 = AgentConfig(value_tie_margin=0.0, hysteresis_margin=0.1)
-    assert select_waypoint([far_good, near_ok, bad], None, cfg2) is far_good
+    assert select_waypoint([far_good, near_ok, bad], None, cfg2.exploration) is far_good
     # hysteresis: the previous target is kept while the new best is not better by the margin
-    assert select_waypoint([far_good, near_ok, bad], (0.05, 2.0), cfg2) is near_ok
+    assert select_waypoint([far_good, near_ok, bad], (0.05, 2.0), cfg2.exploration) is near_ok
     better = _fr(0.95, 6.0, (6.0, 0.0))
-    assert select_waypoint([better, near_ok, bad], (0.05, 2.0), cfg2) is better
-    assert select_waypoint([], None, cfg) is None
+    assert select_waypoint([better, near_ok, bad], (0.05, 2.0), cfg2.exploration) is better
+    assert select_waypoint([], None, cfg.exploration) is None
 
 
 def test_query_value_map_is_the_median_near_the_frontier():

@@ -104,7 +104,7 @@ def test_approach_cell_keeps_the_documented_distance_ring():
     state.map.explored[:] = 1  # an empty, fully seen floor
     # the object's seen points: a 1 m wide front face 3 m ahead of the agent
     pts = np.stack([np.full(20, 3.0), np.linspace(-0.5, 0.5, 20)], axis=1)
-    grid = build_plan_grid(state.map, ORIGIN, cfg)
+    grid = build_plan_grid(state.map, ORIGIN, cfg.planner)
     lo, hi = cfg.goal.approach_min_m, cfg.goal.stop_radius_m - cfg.goal.approach_margin_m
     cell = approach_cell(grid, pts, lo, hi)
     x, y = grid.to_xy(np.array(cell[0]), np.array(cell[1]))

@@ -86,7 +86,7 @@ def _patch(frame: GridFrame) -> FovPatch:
 
 def test_value_map_updates_only_fov_cells():
     cfg = AgentConfig(map_size_m=8.0)
-    vm = ValueMap(cfg, GridFrame.centred(8.0, 20.0))
+    vm = ValueMap(cfg.value_map, GridFrame.centred(8.0, 20.0))
     p = _patch(vm.frame)
     n = vm.update(p, {"forward": 1.0, "backward": 0.0, "turn_left": 0.0, "turn_right": 0.0}, FOV)
     assert n == 18
