@@ -16,14 +16,8 @@ class StuckDetector:
 
     def __init__(self, config: AgentConfig) -> None:
         self.config = config
-        n = (
-            max(
-                config.stuck.no_progress_steps,
-                config.stuck.oscillation_window,
-                config.stuck.turn_pattern_len,
-            )
-            + 1
-        )
+        s = config.stuck
+        n = max(s.no_progress_steps, s.oscillation_window, s.turn_pattern_len) + 1
         self.positions: deque[tuple[float, float]] = deque(maxlen=n)
         self.actions: deque[Action] = deque(maxlen=n)
         self.switches: deque[tuple[int, tuple[float, float]]] = deque(maxlen=16)
