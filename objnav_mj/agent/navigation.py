@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import PlannerConfig
 from objnav_mj.agent.mapping import ObstacleMap
 from objnav_mj.agent.planner import PlanGrid, build_plan_grid, next_action
 from objnav_mj.types import Action
@@ -20,7 +20,7 @@ XY = tuple[float, float]
 class Navigator:
     """Waypoint, path and re-planning state of one episode."""
 
-    def __init__(self, config: AgentConfig) -> None:
+    def __init__(self, config: PlannerConfig) -> None:
         self.config = config
         self.path: np.ndarray | None = None  # (N, 2) agent-frame xy
         self.waypoint: XY | None = None

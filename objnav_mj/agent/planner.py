@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 from skimage.graph import MCP_Geometric
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import PlannerConfig
 from objnav_mj.agent.frontiers import Frontier, choose_waypoint, frontier_mask, group_frontiers
 from objnav_mj.agent.mapping import ObstacleMap
 from objnav_mj.constants import wrap_angle
@@ -68,7 +68,7 @@ class PlanGrid:
         return np.stack([x, y], axis=1)
 
 
-def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> PlanGrid:
+def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: PlannerConfig) -> PlanGrid:
     """Pool the navigable map around the agent and run Dijkstra from the agent's cell."""
     frame = omap.frame
     f = max(int(round(config.plan_cell_m * frame.cells_per_metre)), 1)
@@ -177,7 +177,7 @@ def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
 
 
 def next_action(
-    path: np.ndarray, gps: np.ndarray, heading: float, config: AgentConfig
+    path: np.ndarray, gps: np.ndarray, heading: float, config: PlannerConfig
 ) -> tuple[Action, int]:
     """Pure pursuit on a path: turn towards the look-ahead point, else step forward.
 

@@ -7,7 +7,7 @@ import math
 import cv2
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import ExplorationConfig
 from objnav_mj.agent.frontiers import Frontier
 
 
@@ -37,7 +37,7 @@ def is_blacklisted(xy: tuple[float, float], blacklist: list[tuple[float, float]]
 def select_waypoint(
     frontiers: list[Frontier],
     previous_xy: tuple[float, float] | None,
-    config: AgentConfig,
+    config: ExplorationConfig,
 ) -> Frontier | None:
     """SelectExplorationWaypoint.
 

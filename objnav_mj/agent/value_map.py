@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from objnav_mj.agent.config import AgentConfig
+from objnav_mj.agent.config import ValueMapConfig
 from objnav_mj.agent.geometry import GridFrame
 from objnav_mj.agent.mapping import FovPatch
 from objnav_mj.constants import SCORE_KEYS, wrap_angle
@@ -92,7 +92,7 @@ def project_scores(
 class ValueMap:
     """V and C over the agent's grid, fused per Algorithm 1."""
 
-    def __init__(self, config: AgentConfig, frame: GridFrame) -> None:
+    def __init__(self, config: ValueMapConfig, frame: GridFrame) -> None:
         self.config = config
         self.frame = frame
         n = frame.size

@@ -46,7 +46,7 @@ def run_cli(out: Path, *args: str):
         ("workers=100000", "workers"),
         ("vlm.max_retries=1000000", "vlm.max_retries"),
         ("agent.action_history_len=100000", "agent.action_history_len"),
-        ("agent.cells_per_metre=5000.0", "agent.cells_per_metre"),
+        ("agent.cells_per_metre=5000.0", "agent.mapping.cells_per_metre"),
         ("agent.map_size_m=1000.0", "map_size_m"),  # 20000 cells a side
         ("sim.reward.success=.inf", "sim.reward.success"),
     ],
