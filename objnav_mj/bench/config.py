@@ -15,11 +15,9 @@ from __future__ import annotations
 
 import math
 import os
-import re
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -30,6 +28,7 @@ from pydantic import (
     model_validator,
 )
 
+from objnav_mj import safe_yaml
 from objnav_mj.agent.config import FLAT_KEY_PATHS, AgentConfig, EmbodimentConfig, nest_flat_keys
 from objnav_mj.bench.failures import FailureConfig
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
@@ -48,14 +47,12 @@ an error)."""
 
 MAX_CONFIG_BYTES = 1024 * 1024
 """Largest config file read (real ones are a few hundred bytes)."""
-MAX_CONFIG_NODES = 100_000
+MAX_CONFIG_NODES = safe_yaml.MAX_YAML_NODES
 """Most YAML nodes a config may expand to, aliases counted at every use."""
 MAX_CONFIG_INT = 2**63 - 1
 """Largest |integer| a config holds (a seed, a count): what a 64-bit field stores."""
 MAX_WORKERS = 1024
 """Most worker processes a run may ask for."""
-_DECIMAL_INT = re.compile(r"[-+]?(0|[1-9][0-9]{0,18})")
-"""The integers a config reads as numbers: decimal, at most 19 digits."""
 
 
 class ConfigError(ObjnavError, ValueError):
@@ -180,21 +177,6 @@ SECRET_FIELDS: tuple[tuple[str, str], ...] = (("vlm", "api_key"),)
 """Never written to config.yaml, never compared."""
 
 
-class _ConfigLoader(yaml.SafeLoader):
-    """safe_load's loader, except that only plain decimal integers of at most 19 digits become
-    ints; any other YAML 1.1 integer (hex, octal `010` = 8, sexagesimal `1:30` = 90, 5000
-    digits, which raise inside the constructor) stays the text written, so a string field
-    keeps it and an integer field refuses it naming the key."""
-
-    def construct_decimal_int(self, node: yaml.ScalarNode) -> int | str:
-        """int for a plain decimal, else the scalar's text."""
-        text = str(self.construct_scalar(node))
-        return int(text) if _DECIMAL_INT.fullmatch(text) else text
-
-
-_ConfigLoader.add_constructor("tag:yaml.org,2002:int", _ConfigLoader.construct_decimal_int)
-
-
 def check_scalars(data: Any, where: str = "", path: str = "") -> None:  # noqa: ANN401
     """ConfigError naming the key of the first integer outside +-MAX_CONFIG_INT or float that
     is not finite, anywhere in a (validated, dumped) config."""
@@ -223,61 +205,9 @@ def validate_run_config(raw: dict[str, Any], where: str = "") -> RunConfig:
     return config
 
 
-def _expanded_nodes(root: yaml.Node, limit: int) -> int:
-    """How many nodes the document has with every alias expanded in place (stops past limit).
-
-    The composed graph shares aliased nodes, so this counts with memoisation in time linear in
-    the graph, never building the expansion itself."""
-    memo: dict[int, int] = {}
-
-    def size(node: yaml.Node, depth: int) -> int:
-        if id(node) in memo:
-            return memo[id(node)]
-        if depth > 100:
-            raise ConfigError("nested more than 100 levels deep")
-        total = 1
-        if isinstance(node, yaml.SequenceNode):
-            children: list[yaml.Node] = list(node.value)
-        elif isinstance(node, yaml.MappingNode):
-            children = [n for pair in node.value for n in pair]
-        else:
-            children = []
-        for child in children:
-            total += size(child, depth + 1)
-            if total > limit:
-                break
-        memo[id(node)] = total
-        return total
-
-    return size(root, 0)
-
-
 def load_yaml_text(text: str, where: str) -> Any:  # noqa: ANN401 - any YAML document
-    """safe_load with the alias-expansion bound; ConfigError (naming `where`) on any error."""
-    loader: yaml.SafeLoader | None = None
-    try:
-        loader = _ConfigLoader(text)  # its reader already refuses non-printable characters
-        node = loader.get_single_node()
-        if node is None:
-            return None
-        try:
-            n = _expanded_nodes(node, MAX_CONFIG_NODES)
-        except ConfigError as exc:
-            raise ConfigError(f"{where}: {exc}") from None
-        if n > MAX_CONFIG_NODES:
-            raise ConfigError(
-                f"{where}: expands to more than {MAX_CONFIG_NODES} YAML nodes (aliases "
-                "counted at every use); refusing it"
-            )
-        return loader.construct_document(node)
-    except yaml.YAMLError as exc:
-        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ConfigError(f"{where}: not valid YAML: {short_repr(first, 200)}") from None
-    except RecursionError:
-        raise ConfigError(f"{where}: nested too deeply") from None
-    finally:
-        if loader is not None:
-            loader.dispose()
+    """The bounded YAML loader (`objnav_mj.safe_yaml`); ConfigError naming `where`."""
+    return safe_yaml.load_yaml_text(text, where, ConfigError, MAX_CONFIG_NODES)
 
 
 def load_yaml_mapping(path: Path, follow_symlinks: bool = True) -> dict[str, Any]:

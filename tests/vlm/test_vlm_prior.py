@@ -220,3 +220,28 @@ def test_bad_scoring_names_file_and_key(tmp_path):
     path.write_text(yaml.safe_dump(raw))
     with pytest.raises(VLMError, match="made_up_term"):
         CooccurrenceTable.load(path)
+
+
+def test_table_file_goes_through_the_bounded_yaml_loader(tmp_path):
+    """A user's co-occurrence table is untrusted: an alias bomb, a FIFO, an oversized file and a
+    non-mapping each give one VLMError naming the file, never a hang or a traceback."""
+    import os
+
+    bomb = tmp_path / "bomb.yaml"
+    levels = ['a0: &a0 ["x", "x", "x", "x", "x", "x", "x", "x", "x", "x"]']
+    levels += [f"a{k}: &a{k} [{', '.join(f'*a{k - 1}' for _ in range(10))}]" for k in range(1, 9)]
+    bomb.write_text("\n".join(levels) + "\n")
+    with pytest.raises(VLMError, match=r"bomb\.yaml: expands to more than"):
+        CooccurrenceTable.load(bomb)
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(VLMError, match=r"fifo\.yaml"):
+        CooccurrenceTable.load(fifo)
+    big = tmp_path / "big.yaml"
+    big.write_text("#" * (2 * 1024 * 1024))
+    with pytest.raises(VLMError, match=r"big\.yaml"):
+        CooccurrenceTable.load(big)
+    scalar = tmp_path / "scalar.yaml"
+    scalar.write_text("just text\n")
+    with pytest.raises(VLMError, match=r"scalar\.yaml: not a co-occurrence table"):
+        CooccurrenceTable.load(scalar)

@@ -22,11 +22,12 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, model_validator
 
 from objnav_mj.constants import HFOV_DEG, SCORE_KEYS
 from objnav_mj.errors import format_validation_error
+from objnav_mj.safe_io import read_regular
+from objnav_mj.safe_yaml import load_yaml_text
 from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
@@ -37,6 +38,8 @@ PRIOR_NAME = "prior-scorer (no VLM)"
 PRIOR_MODEL = "prior-cooccurrence-v1"
 REGIONS = ("left", "center", "right")
 TABLE_FILE = "cooccurrence.yaml"
+MAX_TABLE_BYTES = 1024 * 1024
+"""Largest co-occurrence table read (the packaged one is a few kilobytes)."""
 
 TERMS: tuple[str, ...] = (
     "related_center",  # relatedness to the target of what the centre third shows, 0..1
@@ -149,10 +152,11 @@ def _read_table_text(path: Path | None) -> tuple[str, str]:
     if path is None:
         text = resources.files("objnav_mj.vlm").joinpath(TABLE_FILE).read_text()
         return f"objnav_mj/vlm/{TABLE_FILE}", text
+    data = read_regular(Path(path), MAX_TABLE_BYTES, VLMError, "co-occurrence table")
     try:
-        return str(path), Path(path).read_text()
-    except OSError as exc:
-        raise VLMError(f"{path}: cannot read co-occurrence table ({exc})") from exc
+        return str(path), data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise VLMError(f"{path}: not a text table (not UTF-8 at byte {exc.start})") from None
 
 
 def _scoring(raw: object, where: str) -> ScoringWeights:
@@ -176,13 +180,13 @@ class CooccurrenceTable:
         """Read and check the table and its scoring weights (a table file without a `scoring`
         section uses the packaged weights); errors name the file and the offending entry."""
         where, text = _read_table_text(path)
+        raw = load_yaml_text(text, where, VLMError)
         try:
-            raw = yaml.safe_load(text)
             rooms = [str(r) for r in raw["rooms"]]
             threshold = float(raw.get("can_be_found_threshold", 0.3))
             table = raw["table"]
-        except (yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
-            raise VLMError(f"{where}: not a co-occurrence table ({exc})") from exc
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise VLMError(f"{where}: not a co-occurrence table ({exc!r})") from None
         values: dict[str, np.ndarray] = {}
         for category, row in table.items():
             arr = np.asarray(row, dtype=float)
@@ -195,7 +199,9 @@ class CooccurrenceTable:
             scoring = _scoring(raw["scoring"], where)
         else:
             default_where, default_text = _read_table_text(None)
-            scoring = _scoring(yaml.safe_load(default_text)["scoring"], default_where)
+            scoring = _scoring(
+                load_yaml_text(default_text, default_where, VLMError)["scoring"], default_where
+            )
         return cls(rooms=rooms, values=values, threshold=threshold, scoring=scoring)
 
     def typical(self, category: str, room: str) -> float | None:
