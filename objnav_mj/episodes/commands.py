@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import sys
 from collections import Counter
 from pathlib import Path
@@ -15,7 +16,7 @@ import click
     "scenes_dir",
     required=True,
     type=click.Path(exists=True, file_okay=False, path_type=Path),
-    help="Directory of scene *.xml files (with optional .json sidecars).",
+    help="Directory of scene *.xml files, subfolders included (with optional .json sidecars).",
 )
 @click.option("--per-scene", type=click.IntRange(min=1), default=10, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
@@ -34,12 +35,17 @@ import click
 @click.option(
     "--sampler",
     type=click.Choice(["1", "2"]),
-    default="1",
-    show_default=True,
-    help="1: the v1 rules (the --min/--max-geodesic options apply); 2: the v2 rules.",
+    default=None,
+    help="1: the v1 rules (one storey; --min/--max-geodesic apply); 2: the v2 rules (storeys, "
+    "d0 strata). [default: the one of the scenes' generator version, read from their "
+    "sidecars; scenes without one: 1, or 2 when one has two storeys]",
 )
-@click.option("--min-geodesic", type=float, default=1.0, show_default=True)
-@click.option("--max-geodesic", type=float, default=30.0, show_default=True)
+@click.option(
+    "--min-geodesic", type=float, default=None, help="Sampler 1: shortest d0, metres [1.0]."
+)
+@click.option(
+    "--max-geodesic", type=float, default=None, help="Sampler 1: longest d0, metres [30.0]."
+)
 @click.option(
     "--categories", default=None, help="Comma-separated goal categories [the six HM3D categories]."
 )
@@ -52,40 +58,75 @@ def generate_episodes(
     seed: int,
     out: Path,
     scenes_root: Path | None,
-    sampler: str,
-    min_geodesic: float,
-    max_geodesic: float,
+    sampler: str | None,
+    min_geodesic: float | None,
+    max_geodesic: float | None,
     categories: str | None,
     no_validate: bool,
 ) -> None:
-    """Sample ObjectNav episodes for every scene in a directory (validated first; scenes
-    without a metadata sidecar use metadata derived from their MJCF)."""
+    """Sample ObjectNav episodes for every scene under a directory (validated first; scenes
+    without a metadata sidecar use metadata derived from their MJCF). The sampler follows the
+    scenes' generator version; any failure is one line (exit 2)."""
+    from objnav_mj.cli_support import fail, one_line
+    from objnav_mj.episodes.sampler_choice import choose_sampler, scene_sampling
     from objnav_mj.episodes.sampling import SamplingConfig, generate_episodes_for_dir
     from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
     from objnav_mj.episodes.schema import save_episodes
     from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSIONS
+    from objnav_mj.errors import ObjnavError
+    from objnav_mj.scenes.discover import find_scene_files
 
-    number = int(sampler)
+    try:
+        scenes = [scene_sampling(x) for x in find_scene_files(scenes_dir)]
+        number = choose_sampler(scenes, None if sampler is None else int(sampler))
+    except ObjnavError as exc:
+        fail(one_line(exc))
     fields: dict = {}
     if categories:
         fields["categories"] = [c.strip() for c in categories.split(",") if c.strip()]
     if number == 1:
-        sampling = SamplingConfig(min_geodesic=min_geodesic, max_geodesic=max_geodesic, **fields)
+        for key, value in (("min_geodesic", min_geodesic), ("max_geodesic", max_geodesic)):
+            if value is not None:
+                fields[key] = value
+        make_config = SamplingConfig
     else:
-        sampling = SamplingConfigV2(**fields)
+        given = [
+            n
+            for n, v in (("--min-geodesic", min_geodesic), ("--max-geodesic", max_geodesic))
+            if v is not None
+        ]
+        if given:
+            fail(
+                f"{' and '.join(given)} set sampler 1's d0 range, but these scenes are sampled "
+                "by sampler 2 (its d0 strata are fixed); leave them out"
+            )
+        make_config = SamplingConfigV2
+    try:
+        sampling = make_config(**fields)
+    except ValueError as exc:  # pydantic's ValidationError: a bad --categories or range
+        fail(f"bad sampling option: {one_line(exc)}")
     if not no_validate:
         _validate_first(scenes_dir)
     try:
         episodes = generate_episodes_for_dir(
             scenes_dir, per_scene, seed, sampling=sampling, scenes_root=scenes_root, sampler=number
         )
-    except (FileNotFoundError, ValueError) as exc:
-        raise click.ClickException(str(exc)) from exc
+    except (ObjnavError, ValueError, OSError) as exc:
+        fail(one_line(exc))
+    except Exception as exc:  # a bug: still one line; -vv logs the traceback
+        logging.getLogger(__name__).debug("sampling failed", exc_info=True)
+        fail(
+            f"sampling episodes in {scenes_dir} failed: {type(exc).__name__}: {one_line(exc)} "
+            "(objnav-bench -vv shows where)"
+        )
     version = EPISODE_GENERATOR_VERSIONS[number]
     save_episodes(episodes, out, extra={"episode_generator_version": version})
     counts = Counter(e.object_category for e in episodes)
     per_category = ", ".join(f"{c}={n}" for c, n in sorted(counts.items())) or "none"
-    click.echo(f"wrote {len(episodes)} episodes to {out} ({per_category})")
+    click.echo(
+        f"wrote {len(episodes)} episodes to {out} ({per_category}; sampler {number}, "
+        f"episode generator {version})"
+    )
     root = scenes_root or scenes_dir.parent
     click.echo(f"run them with: objnav-bench run --episodes {out} --scenes {root}")
 

@@ -143,23 +143,28 @@ def generate_episodes_for_dir(
     config: SimConfig | None = None,
     sampling: SamplingConfig | None = None,
     scenes_root: Path | None = None,
-    sampler: int = 1,
+    sampler: int | None = None,
     scene_id_dir: str | None = None,
     workers: int = 1,
 ) -> list[Episode]:
-    """Episodes for every `*.xml` in a directory; scene ids relative to `scenes_root`
-    (or `<scene_id_dir>/<file>`: the renamed v1 splits keep their original ids).
+    """Episodes for every scene under a directory (subfolders too, scenes/discover.py); scene
+    ids relative to `scenes_root` (or `<scene_id_dir>/<file>`: the renamed v1 splits keep
+    their original ids).
 
     Each scene draws from `default_rng([seed, stable_hash(scene_id, "little")])`, so adding a scene
-    never changes another scene's episodes. `sampler` 1 is this module, 2 `sampling_v2`;
-    `workers` > 1 samples houses in parallel processes (same bytes).
+    never changes another scene's episodes. `sampler` 1 is this module, 2 `sampling_v2`; None
+    follows the scenes' generator version, and a sampler that contradicts it is refused
+    (sampler_choice.py); `workers` > 1 samples houses in parallel processes (same bytes).
     """
+    from objnav_mj.episodes.sampler_choice import choose_sampler, scene_sampling
+    from objnav_mj.scenes.discover import find_scene_files
+
     scenes_dir = Path(scenes_dir)
     root = Path(scenes_root) if scenes_root is not None else scenes_dir.parent
     config = config or SimConfig()
-    xmls = sorted(scenes_dir.glob("*.xml"))
-    if not xmls:
-        raise FileNotFoundError(f"{scenes_dir}: no scene *.xml files")
+    xmls = find_scene_files(scenes_dir)
+    _check_unique_stems(xmls, scenes_dir)
+    sampler = choose_sampler([scene_sampling(x) for x in xmls], sampler)
     jobs = []
     for xml in xmls:
         if scene_id_dir is not None:
@@ -175,6 +180,20 @@ def generate_episodes_for_dir(
         with ProcessPoolExecutor(max_workers=workers) as pool:
             per_house = list(pool.map(_scene_episodes, jobs))
     return [ep for eps in per_house for ep in eps]
+
+
+def _check_unique_stems(xmls: list[Path], scenes_dir: Path) -> None:
+    """Episode ids start with the scene file's stem: two scenes of one name would share ids."""
+    from objnav_mj.scenes.metadata import SceneFileError
+
+    seen: dict[str, Path] = {}
+    for xml in xmls:
+        other = seen.setdefault(xml.stem, xml)
+        if other is not xml:
+            raise SceneFileError(
+                f"{scenes_dir}: two scenes are named {xml.name} ({other.relative_to(scenes_dir)} "
+                f"and {xml.relative_to(scenes_dir)}); their episode ids would clash: rename one"
+            )
 
 
 def _scene_episodes(job: tuple) -> list[Episode]:

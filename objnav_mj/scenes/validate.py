@@ -395,11 +395,7 @@ def validate_scene(xml_path: Path) -> ValidationReport:
 
 
 def validate_dir(directory: Path) -> list[ValidationReport]:
-    """Validate every house_*.xml (or any *.xml) under a directory."""
-    directory = Path(directory)
-    if not directory.is_dir():
-        raise SceneFileError(f"{directory}: not a directory")
-    files = sorted(directory.glob("*.xml"))
-    if not files:
-        raise SceneFileError(f"{directory}: no scene .xml files")
-    return [validate_scene(p) for p in files]
+    """Validate every scene under a directory, subfolders included (scenes/discover.py)."""
+    from objnav_mj.scenes.discover import find_scene_files
+
+    return [validate_scene(p) for p in find_scene_files(directory)]
