@@ -114,6 +114,7 @@ def run_preset(
         CONFIG_FILE,
         RunDirError,
         check_compatible,
+        scene_generator_version,
         scenes_sha256,
         sha256_file,
     )
@@ -124,11 +125,13 @@ def run_preset(
     for name, cfg in configs.items():  # everything checked before any episode runs
         episodes = preflight(cfg)
         episodes_file, scenes_root = resolve_data_paths(cfg)
-        scenes = scenes_sha256(scenes_root, [e.scene_id for e in episodes])
+        scene_ids = [e.scene_id for e in episodes]
+        scenes = scenes_sha256(scenes_root, scene_ids)
         digests[name] = (sha256_file(episodes_file), scenes)
         sub = Path(out_dir) / name
         if (sub / CONFIG_FILE).exists():
-            check_compatible(sub, cfg, episodes_file, scenes)
+            generator = scene_generator_version(episodes_file, scenes_root, scene_ids)
+            check_compatible(sub, cfg, episodes_file, scenes, generator)
     for name, cfg in configs.items():
         episodes_file, scenes_root = resolve_data_paths(cfg)
         scene_ids = [e.scene_id for e in load_split_episodes(cfg)]

@@ -123,6 +123,37 @@ def factory_spec(factory: Callable[[], Any] | str) -> str:
     return spec
 
 
+def _installed(path: Path) -> bool:
+    """Whether a module file was installed from a package (site- or dist-packages), not a
+    source tree the user edits (an editable install points into the tree)."""
+    return any(part in ("site-packages", "dist-packages") for part in path.parts)
+
+
+def factory_source(spec: str) -> dict[str, str]:
+    """What identifies a custom agent's code, for the run directory's identity check: the
+    sha256 of the factory's module file (its path shown, not compared), or, for a module
+    installed from a package, the distribution's name and version. A run on a changed agent
+    is refused like a run on a changed configuration (rundir.py)."""
+    import hashlib
+    from importlib import metadata
+
+    resolve_factory(spec)  # imported here, so sys.modules has it
+    module_name = spec.partition(":")[0]
+    file = getattr(sys.modules[module_name], "__file__", None)
+    path = Path(file) if file else None
+    if path is None or _installed(path):
+        top = module_name.split(".", 1)[0]
+        for dist in metadata.packages_distributions().get(top, []):
+            return {"package": dist, "version": metadata.version(dist)}
+    if path is None or not path.is_file():
+        return {"module": module_name, "sha256": "unknown (no source file)"}
+    try:
+        shown = str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        shown = str(path)
+    return {"file": shown, "sha256": hashlib.sha256(path.read_bytes()).hexdigest()}
+
+
 def factory_label(spec: str) -> str:
     """Short name of a factory for run labels: its module's last part (plus a non-default attr)."""
     module_name, _, attr = spec.partition(":")

@@ -17,6 +17,7 @@ import hashlib
 import logging
 import os
 import platform
+from collections.abc import Iterable
 from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
@@ -77,8 +78,9 @@ def _git_commit() -> str:
     return head + ("+dirty" if dirty else "")
 
 
-def software_versions() -> dict[str, str]:
-    """Versions of Python, the packages that shape results, and the scene generator."""
+def software_versions(scene_generator: str = "unknown") -> dict[str, str]:
+    """Versions of Python, the packages that shape results, and the scene generator that
+    made the run's houses (`scene_generator_version`)."""
     out = {"python": platform.python_version()}
     for name in _PACKAGES:
         try:
@@ -86,13 +88,40 @@ def software_versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             out[name] = "not installed"
     out["git_commit"] = _git_commit()
-    try:
-        from objnav_mj.scenes.version import GENERATOR_VERSION
-
-        out["scene_generator"] = str(GENERATOR_VERSION)
-    except ImportError:
-        out["scene_generator"] = "unknown"
+    out["scene_generator"] = scene_generator
     return out
+
+
+def scene_generator_version(
+    episodes_file: Path, scenes_root: Path | None = None, scene_ids: Iterable[str] = ()
+) -> str:
+    """Which scene generator made a run's houses: the split manifest's
+    `scene_generator_version` (episodes/<name>.manifest.json beside the episode file), else
+    the `generator_version` of the scenes' metadata (sorted, comma-joined), else 'unknown'."""
+    import json
+
+    from objnav_mj.bench.config import episodes_label
+
+    episodes_file = Path(episodes_file)
+    manifest = episodes_file.with_name(f"{episodes_label(episodes_file)}.manifest.json")
+    try:
+        version = json.loads(manifest.read_text()).get("scene_generator_version")
+    except (OSError, ValueError, AttributeError):
+        version = None
+    if version:
+        return str(version)
+    if scenes_root is None:
+        return "unknown"
+    from objnav_mj.scenes.derive import scene_metadata
+
+    versions = set()
+    for scene_id in sorted(set(scene_ids)):
+        try:
+            meta = scene_metadata(resolve_scene_path(Path(scenes_root), scene_id))
+        except ObjnavError:
+            continue
+        versions.add(meta.generator_version or "unknown")
+    return ", ".join(sorted(versions)) or "unknown"
 
 
 def _display_path(path: Path) -> str:
@@ -134,8 +163,30 @@ def detector_sha256(config: RunConfig) -> str | None:
     return h.hexdigest()
 
 
+def agent_source(config: RunConfig) -> dict[str, str] | None:
+    """What identifies a custom agent's code (agent_api.factory_source), None for the
+    built-in agents (their code is this package: `software.git_commit`)."""
+    if config.agent_factory is None or config.oracle:
+        return None
+    from objnav_mj.bench.agent_api import factory_source
+
+    return factory_source(config.agent_factory)
+
+
+def _same_agent(old: dict[str, str] | None, new: dict[str, str] | None) -> bool:
+    """Agent sources agree on everything but the file's shown path (a run from another cwd)."""
+
+    def key(source: dict[str, str] | None) -> dict[str, str] | None:
+        return None if source is None else {k: v for k, v in source.items() if k != "file"}
+
+    return key(old) == key(new)
+
+
 def config_document(
-    config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+    config: RunConfig,
+    episodes_file: Path,
+    scenes_digest: str | None = None,
+    scene_generator: str = "unknown",
 ) -> dict[str, Any]:
     """What config.yaml holds."""
     data = {
@@ -147,11 +198,14 @@ def config_document(
     detector = detector_sha256(config)
     if detector is not None:
         data["detector_sha256"] = detector
+    source = agent_source(config)
+    if source is not None:
+        data["agent_source"] = source
     return {
         "config": resolved_dict(config),
         "sensors": config.sim.agent_sensors(),
         "data": data,
-        "software": software_versions(),
+        "software": software_versions(scene_generator),
         "created_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
     }
 
@@ -183,7 +237,11 @@ def load_run_config(run_dir: Path) -> RunConfig:
 
 
 def check_compatible(
-    run_dir: Path, config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+    run_dir: Path,
+    config: RunConfig,
+    episodes_file: Path,
+    scenes_digest: str | None = None,
+    scene_generator: str = "unknown",
 ) -> None:
     """Refuse (RunDirError) a directory made with another configuration or data files."""
     doc = read_config_document(run_dir)
@@ -228,8 +286,18 @@ def check_compatible(
             f"{run_dir} may hold results of another learned-detector model (detector sha256 "
             f"{why} {path}); use another --out"
         )
+    old_agent = doc.get("data", {}).get("agent_source")
+    new_agent = agent_source(config)
+    if not _same_agent(old_agent, new_agent):
+        was = "is not recorded in" if old_agent is None else "differs from"
+        now = ", ".join(f"{k} {v}" for k, v in (new_agent or {}).items())
+        raise RunDirError(
+            f"{run_dir} holds results of another version of agent {config.agent_factory!r} "
+            f"(its source, now {now}, {was} {path}); use another --out to run the changed "
+            "agent, or restore the old code to resume"
+        )
     old_sw = doc.get("software", {})
-    now = software_versions()
+    now = software_versions(scene_generator)
     for key, value in now.items():
         if old_sw.get(key) not in (None, value):
             log.warning("%s: %s was %s, now %s", path, key, old_sw.get(key), value)
@@ -277,7 +345,11 @@ def _make_dir(run_dir: Path) -> None:
 
 
 def prepare_run_dir(
-    run_dir: Path, config: RunConfig, episodes_file: Path, scenes_digest: str | None = None
+    run_dir: Path,
+    config: RunConfig,
+    episodes_file: Path,
+    scenes_digest: str | None = None,
+    scene_generator: str = "unknown",
 ) -> bool:
     """Lock the directory, then create config.yaml or check the existing one; True when
     resuming. The lock stays held (see `release_run_dir`); on any refusal it is released."""
@@ -290,11 +362,10 @@ def prepare_run_dir(
     lock_run_dir(run_dir)
     try:
         if path.exists():  # also when another run created it while we waited for the lock
-            check_compatible(run_dir, config, episodes_file, scenes_digest)
+            check_compatible(run_dir, config, episodes_file, scenes_digest, scene_generator)
             return True
-        text = yaml.safe_dump(
-            config_document(config, episodes_file, scenes_digest), sort_keys=False
-        )
+        document = config_document(config, episodes_file, scenes_digest, scene_generator)
+        text = yaml.safe_dump(document, sort_keys=False)
         try:
             atomic_write(path, lambda fh: fh.write(text.encode()))
         except OSError as exc:
@@ -314,5 +385,6 @@ __all__ = [
     "lock_run_dir",
     "prepare_run_dir",
     "release_run_dir",
+    "scene_generator_version",
     "software_versions",
 ]

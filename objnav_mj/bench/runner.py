@@ -22,6 +22,7 @@ from objnav_mj.bench.rundir import (
     RunDirError,
     prepare_run_dir,
     release_run_dir,
+    scene_generator_version,
     scenes_sha256,
     sha256_file,
 )
@@ -168,7 +169,8 @@ def run_benchmark(
     episodes_file, scenes_root = resolve_data_paths(config)
     scene_ids = [e.scene_id for e in episodes]
     digest = (sha256_file(episodes_file), scenes_sha256(scenes_root, scene_ids))
-    prepare_run_dir(run_dir, config, episodes_file, digest[1])
+    generator = scene_generator_version(episodes_file, scenes_root, scene_ids)
+    prepare_run_dir(run_dir, config, episodes_file, digest[1], generator)
     done = records_by_id(read_records(run_dir, repair=True))
     for stale in (run_dir / STEPS_DIR).glob(".*.tmp"):  # a killed worker's half-written file
         stale.unlink(missing_ok=True)
