@@ -18,7 +18,7 @@ class StepRecord:
     reason: str = ""  # why this action (objnav_mj.agent.modes.Reason)
     waypoint: tuple[float, float] | None = None
     waypoint_value: float | None = None
-    num_frontiers: int = 0
+    num_frontiers: int | None = 0  # None: the agent does not report frontiers (custom agents)
     vlm_exchange_id: int | str | None = None
     detections: list[dict] = field(default_factory=list)
     stuck: bool = False
@@ -40,7 +40,7 @@ class StepRecord:
             if self.waypoint is None
             else [round(float(self.waypoint[0]), 4), round(float(self.waypoint[1]), 4)],
             "waypoint_value": None if self.waypoint_value is None else float(self.waypoint_value),
-            "num_frontiers": int(self.num_frontiers),
+            "num_frontiers": None if self.num_frontiers is None else int(self.num_frontiers),
             "vlm_exchange_id": self.vlm_exchange_id,
             "detections": list(self.detections),
             "stuck": bool(self.stuck),

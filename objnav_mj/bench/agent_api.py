@@ -18,6 +18,7 @@ Optional hooks, read after every step or at the episode's end when the agent has
 
 - `step_info() -> dict`: what the agent decided this step, stored in the episode's step file.
   The failure tags read `num_frontiers` (exploration_exhausted needs an agent that reports
+  frontiers; without the key the step records hold null and no tag claims anything about
   frontiers) and the pictures read `mode` and `waypoint`; any other JSON-able keys are kept.
 - `stats() -> dict`: episode totals for the record (`vlm_calls`, `vlm_latency_s`,
   `vlm_tokens`, `parse_failures`).
@@ -174,6 +175,12 @@ def _json_value(value: Any) -> Any:  # noqa: ANN401 - whatever the agent reporte
     return value
 
 
+def _frontier_count(value: Any) -> int | None:  # noqa: ANN401 - whatever the agent reported
+    """A reported frontier count as an int; None when the agent reports none (the failure
+    tags then claim nothing about frontiers)."""
+    return None if value is None else int(value)
+
+
 class CustomAgentRunner:
     """Wraps a `BenchAgent` into the shape the episode worker drives (the built-in agent's).
 
@@ -243,7 +250,7 @@ class CustomAgentRunner:
             mode=str(info.pop("mode", "custom")),
             waypoint=info.pop("waypoint", None),
             waypoint_value=info.pop("waypoint_value", None),
-            num_frontiers=int(info.pop("num_frontiers", 0) or 0),
+            num_frontiers=_frontier_count(info.pop("num_frontiers", None)),
             detections=list(info.pop("detections", [])),
         )
         self.step_records.append(_ExtraStepRecord(record, _json_value(info)))

@@ -35,7 +35,8 @@ Without STOP (step limit reached):
    `exhausted_steps` steps (agents that never report any, like the random walk, are skipped).
 10. premature_termination_loop: in the last `window` steps the agent entered at most
    `loop_max_new_cells` grid cells (`loop_cell_m`) it had not visited before, although frontiers
-   remained: it oscillated or turned in place until time ran out.
+   remained: it oscillated or turned in place until time ran out. The reason claims frontiers
+   only for an agent whose step records carry frontier counts (not for one that reports none).
 11. timeout_exploring: it kept exploring new ground, never saw the target, time ran out.
 """
 
@@ -185,6 +186,12 @@ def _frontiers_exhausted(traj: Trajectory, cfg: FailureConfig) -> bool:
     return had_frontiers and all(c is not None and int(c) == 0 for c in counts)
 
 
+def _reports_frontiers(traj: Trajectory) -> bool:
+    """Whether the agent's step records carry frontier counts at all (a custom agent without
+    `num_frontiers` in its step_info has null there, the oracle no step records)."""
+    return any(s.get("num_frontiers") is not None for s in traj.agent_steps)
+
+
 def _stopped_without_frontiers(traj: Trajectory) -> bool:
     """The agent's STOP step reports no frontier after earlier steps reported some."""
     if not traj.agent_steps:
@@ -324,10 +331,14 @@ def classify_failure(traj: Trajectory, cfg: FailureConfig | None = None) -> Fail
         )
     new_cells = _new_cells_in_window(traj, cfg)
     if new_cells <= cfg.loop_max_new_cells:
+        why = (
+            "while frontiers remained"
+            if _reports_frontiers(traj)
+            else "(the agent reports no frontiers)"
+        )
         return FailureTag(
             FailureMode.PREMATURE_LOOP,
-            f"only {new_cells} new {cfg.loop_cell_m} m cells in the last {cfg.window} steps "
-            "while frontiers remained",
+            f"only {new_cells} new {cfg.loop_cell_m} m cells in the last {cfg.window} steps {why}",
         )
     return FailureTag(
         FailureMode.TIMEOUT_EXPLORING,

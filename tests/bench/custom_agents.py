@@ -36,3 +36,20 @@ class SaysJump(TurnThenStop):
 
 def make_bad_agent() -> SaysJump:
     return SaysJump()
+
+
+class SilentSpinner:
+    """Turns in place for ever and reports nothing but its mode (no frontier count)."""
+
+    def reset(self, episode: EpisodeStart) -> None:
+        self.goal = episode.objectgoal
+
+    def act(self, obs: Observation) -> Action:
+        return Action.TURN_LEFT
+
+    def step_info(self) -> dict:
+        return {"mode": "spinning"}
+
+
+def make_silent_spinner() -> SilentSpinner:
+    return SilentSpinner()

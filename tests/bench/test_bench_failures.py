@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from objnav_mj.bench.failures import (
@@ -175,6 +176,44 @@ def test_turning_in_place_with_frontiers_is_loop():
     infos += [info(last[0], last[1], 4.0) for _ in range(150)]  # then spins in place
     t = traj(infos, stop=False, dtg=4.0)
     assert mode(t) == FailureMode.PREMATURE_LOOP
+
+
+def test_a_loop_claims_frontiers_only_when_the_agent_reports_them():
+    infos = straight_walk(100)
+    last = infos[-1]["position"]
+    infos += [info(last[0], last[1], 4.0) for _ in range(150)]
+    reported = classify_failure(traj(infos, stop=False, dtg=4.0))
+    assert reported.reason.endswith("while frontiers remained")
+    silent = classify_failure(
+        traj(infos, stop=False, dtg=4.0, agent_steps=steps(len(infos) - 1, frontiers=None))
+    )
+    assert silent.mode == FailureMode.PREMATURE_LOOP
+    assert "frontiers remained" not in silent.reason
+    assert silent.reason.endswith("(the agent reports no frontiers)")
+    oracle = classify_failure(traj(infos, stop=False, dtg=4.0, agent_steps=[]))
+    assert "frontiers remained" not in oracle.reason
+
+
+def test_a_custom_agent_without_frontiers_records_none():
+    from objnav_mj.bench.agent_api import CustomAgentRunner
+    from objnav_mj.types import CameraIntrinsics, Observation
+
+    runner = CustomAgentRunner("tests.bench.custom_agents:make_silent_spinner", max_steps=10)
+    runner.start("ep")
+    intrinsics = CameraIntrinsics(width=4, height=3, hfov=1.4, min_depth=0.1, max_depth=5.0)
+    runner.reset("chair", intrinsics, 0.88, 0)
+    obs = Observation(
+        rgb=np.zeros((3, 4, 3), np.uint8),
+        depth=np.zeros((3, 4), np.float32),
+        semantic=np.full((3, 4), -1, np.int32),
+        gps=np.zeros(2),
+        compass=0.0,
+        objectgoal="chair",
+        intrinsics=intrinsics,
+        camera_height=0.88,
+    )
+    runner.act(obs)
+    assert runner.step_records[0].to_dict()["num_frontiers"] is None
 
 
 def test_oscillating_between_two_places_is_loop():

@@ -91,7 +91,7 @@ def text_lines(frame: ReplayFrame, n_steps: int) -> list[tuple[str, tuple[int, i
     """(text, colour, bold) lines of the text panel above the score bars."""
     r, ex = frame.record, frame.exchange
     mode = f"mode {r.get('mode')}"
-    if "num_frontiers" in r:
+    if r.get("num_frontiers") is not None:
         mode += f"   frontiers {r['num_frontiers']}"
     lines: list[tuple[str, tuple[int, int, int], bool]] = [
         (f"step {frame.step + 1}/{n_steps}   action {r.get('action')}", INK, True),
