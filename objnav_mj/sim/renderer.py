@@ -2,7 +2,8 @@
 
 One GL context per process (`objnav_mj.gl.acquire_gl_context`, shared by every renderer and
 released when the last one closes); each scene gets its own `MjrContext` (textures, meshes) on
-that context, freed when the scene changes or the renderer closes. Shadows, reflections, skybox
+that context, freed when the scene changes or the renderer closes, and before a fork (both
+processes then upload the scene again on next use: objnav_mj/gl.py). Shadows, reflections, skybox
 and multisampling are off. Depth is linearised from the depth buffer to metres along the
 optical axis (z-depth, like Habitat) and zeroed outside [min_depth, max_depth].
 
@@ -29,7 +30,15 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from objnav_mj.gl import acquire_gl_context, release_gl_context
+from objnav_mj.gl import (
+    abandon_gl_object,
+    acquire_gl_context,
+    current_gl_context,
+    gl_generation,
+    register_gl_user,
+    release_gl_context,
+    unregister_gl_user,
+)
 from objnav_mj.mj import mujoco
 from objnav_mj.sim.culling import Camera, camera_coords, geom_boxes, in_view, relevant_geoms
 from objnav_mj.sim.scene import AGENT_GEOM_GROUP, SimScene
@@ -50,6 +59,8 @@ class EgoRenderer:
         self.width, self.height = width, height
         self.min_depth, self.max_depth = min_depth, max_depth
         self._gl = acquire_gl_context(width, height)
+        self._generation = gl_generation()
+        register_gl_user(self)
         self._scene: SimScene | None = None
         self._ctx: mujoco.MjrContext | None = None
         self._vscn: mujoco.MjvScene | None = None
@@ -72,12 +83,34 @@ class EgoRenderer:
         self._seg_channels = 1
         self._near = self._far = 0.0
 
+    def drop_gl_resources(self) -> None:
+        """Free the scene's GPU resources (objnav_mj.gl calls this before a fork, with the
+        context current); the next use uploads the scene again."""
+        if self._ctx is not None:
+            self._ctx.free()
+            self._ctx = None
+
+    def _ensure_gl(self) -> None:
+        """After a fork (objnav_mj.gl.gl_generation changed): take the process's new context
+        and upload the current scene to it again."""
+        if self._gl is None or self._generation == gl_generation():
+            return
+        if self._ctx is not None:  # the parent's, not dropped before the fork: never free it
+            abandon_gl_object(self._ctx)
+            self._ctx = None
+        self._gl = current_gl_context(self.width, self.height)
+        self._generation = gl_generation()
+        scene, self._scene = self._scene, None
+        if scene is not None:
+            self.set_scene(scene)
+
     def set_scene(self, scene: SimScene) -> None:
         """Upload a new scene's assets (the GL context stays)."""
-        if scene is self._scene:
-            return
         if self._gl is None:
             raise RuntimeError("EgoRenderer.set_scene called after close")
+        self._ensure_gl()
+        if scene is self._scene:
+            return
         self._gl.make_current()
         if self._ctx is not None:
             self._ctx.free()
@@ -178,6 +211,7 @@ class EgoRenderer:
         those geoms' instance ids (-1 elsewhere), drawing only what can affect them, and is
         left out of the result when none of them can be in view.
         """
+        self._ensure_gl()
         if self._scene is None:
             raise RuntimeError("EgoRenderer.render called before set_scene")
         scene, vscn, ctx = self._scene, self._vscn, self._ctx
@@ -336,10 +370,14 @@ class EgoRenderer:
         if self._gl is None:
             return
         if self._ctx is not None:
-            self._gl.make_current()
-            self._ctx.free()
+            if self._generation == gl_generation():
+                self._gl.make_current()
+                self._ctx.free()
+            else:  # inherited through a fork: the parent's to free
+                abandon_gl_object(self._ctx)
             self._ctx = None
         self._scene = None
         self._vscn = self._vscn_target = None
         self._gl = None
+        unregister_gl_user(self)
         release_gl_context()
