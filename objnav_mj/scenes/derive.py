@@ -1,8 +1,9 @@
 """Scene metadata derived from the MJCF alone, for bring-your-own scenes without a sidecar.
 
 Objects come from geom names (`obj<instance_id>_<category>[_<part>]`, see metadata.py), their
-boxes from the compiled geoms; each walkable `floor_*` geom becomes one room of type `unknown`
-(its footprint), and the house bounds are the floors' extent. `objnav-bench scene-metadata`
+boxes from the compiled geoms; each floor geom (scenes/floors.py: `floor_*` by name, or a
+plane facing up, bounded by the walls around it) becomes one room of type `unknown` (its
+footprint), and the house bounds are the floors' extent. `objnav-bench scene-metadata`
 writes this as a sidecar for the user to edit (room types, names); every command that reads a
 scene uses it when the sidecar is missing.
 """
@@ -17,6 +18,13 @@ from shapely.geometry import MultiPoint, Point
 from shapely.geometry.polygon import orient
 
 from objnav_mj.mj import mujoco
+from objnav_mj.scenes.floors import (
+    finite_box,
+    floor_geoms,
+    is_plane,
+    plane_height,
+    plane_polygon,
+)
 from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
     Room,
@@ -32,7 +40,6 @@ from objnav_mj.scenes.metadata import (
 UNKNOWN_ROOM = "unknown"
 """Room type of a derived room (the MJCF does not say what a room is)."""
 
-AGENT_GEOM_PREFIX = "objnav_agent"  # the simulator's own agent body, never part of a scene
 _UNIT_CORNERS = np.array(
     [[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=np.float64
 )
@@ -52,11 +59,6 @@ def geom_corners(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> np.ndarr
     return local @ data.geom_xmat[g].reshape(3, 3).T + data.geom_xpos[g]
 
 
-def is_floor_geom(name: str) -> bool:
-    """A walkable storey slab (`floor_*`, v2 `floor_s<k>_*`), the rooms of a derived sidecar."""
-    return name.startswith("floor_")
-
-
 def _yaw(matrix: np.ndarray) -> float:
     """Heading (rad, (-pi, pi]) of a 3x3 rotation about z."""
     return float(math.atan2(matrix[1, 0], matrix[0, 0]))
@@ -68,24 +70,29 @@ def derive_metadata(model: mujoco.MjModel) -> SceneMetadata:
     mujoco.mj_kinematics(model, data)
     names = [model.geom(g).name for g in range(model.ngeom)]
     known = known_categories()
-    floors = [g for g, n in enumerate(names) if is_floor_geom(n)]
-    scene_geoms = [
-        g
-        for g, n in enumerate(names)
-        if not n.startswith(AGENT_GEOM_PREFIX) and model.geom_type[g] != mujoco.mjtGeom.mjGEOM_PLANE
-    ]
-    extent = floors or scene_geoms
-    if not extent:
+    floors = floor_geoms(model, data)
+    bounds = finite_box(model, data)
+    footprints: list[tuple[int, np.ndarray]] = []  # (floor geom, its 3-D bounding points)
+    for g in floors:
+        if is_plane(model, g):
+            poly = plane_polygon(model, data, g, bounds)
+            if poly is not None:
+                z = np.full((len(poly), 1), plane_height(data, g))
+                footprints.append((g, np.hstack([poly, z])))
+        else:
+            footprints.append((g, geom_corners(model, data, g)))
+    if footprints:
+        pts = np.concatenate([p for _, p in footprints])
+    elif bounds is not None:
+        pts = np.array([(x, y, 0.0) for x, y in bounds.exterior.coords])
+    else:
         raise SceneFileError("the scene has no geoms with a finite size to derive bounds from")
-    pts = np.concatenate([geom_corners(model, data, g) for g in extent])
     rooms = []
-    for k, g in enumerate(floors):
-        hull = MultiPoint([tuple(p) for p in geom_corners(model, data, g)[:, :2]]).convex_hull
+    for k, (_, corners) in enumerate(footprints):
+        hull = MultiPoint([tuple(p) for p in corners[:, :2]]).convex_hull
         if hull.geom_type != "Polygon":
             continue
-        ring = list(orient(hull, 1.0).exterior.coords)[
-            :-1
-        ]  # shapely closes the ring; Room does not
+        ring = list(orient(hull, 1.0).exterior.coords)[:-1]  # shapely closes it; Room does not
         rooms.append(
             Room(id=k, type=UNKNOWN_ROOM, polygon=[(round(x, 4), round(y, 4)) for x, y in ring])
         )
@@ -120,7 +127,7 @@ def derive_metadata(model: mujoco.MjModel) -> SceneMetadata:
         )
     return SceneMetadata(
         generator_version="derived from the MJCF",
-        floor_z=float(pts[:, 2].max()) if floors else 0.0,
+        floor_z=float(pts[:, 2].max()) if footprints else 0.0,
         bounds_min=(float(pts[:, 0].min()), float(pts[:, 1].min())),
         bounds_max=(float(pts[:, 0].max()), float(pts[:, 1].max())),
         rooms=rooms,

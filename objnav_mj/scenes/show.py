@@ -73,7 +73,8 @@ def scene_footprints(xml_path: str) -> SceneFootprints:
     from shapely.geometry import MultiPoint
 
     from objnav_mj.mj import mujoco
-    from objnav_mj.scenes.derive import AGENT_GEOM_PREFIX, geom_corners
+    from objnav_mj.scenes.derive import geom_corners
+    from objnav_mj.scenes.floors import AGENT_GEOM_PREFIX
     from objnav_mj.scenes.validate import load_model
 
     model = load_model(Path(xml_path))

@@ -7,9 +7,10 @@ retries on (changing them changes generated houses); `scene_file_checks` adds th
 hand-made scene makes (no floor, object names that do not parse, a stale sidecar, unknown room
 types, goal categories absent), as errors or warnings that name the geom or field.
 
-Obstacles are the world bounding boxes of every collidable geom except `floor_*` / `ceiling_*`
-that reaches into the agent's height band, rasterised at 5 cm; the agent's centre may go where
-the distance to obstacles and to the outside of the rooms exceeds its radius.
+Obstacles are the world bounding boxes of every collidable geom except floors
+(scenes/floors.py), `ceiling_*` and planes that reaches into the agent's height band,
+rasterised at 5 cm; the agent's centre may go where the distance to obstacles and to the
+outside of the rooms exceeds its radius.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from skimage.draw import polygon as draw_polygon
 
 from objnav_mj.constants import AGENT_HEIGHT, AGENT_RADIUS, MAX_STEP_UP, STAIR_WALKABLE_PARTS
 from objnav_mj.mj import mujoco
+from objnav_mj.scenes.floors import floor_geoms, is_floor_name, is_plane
 from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
     SceneFileError,
@@ -127,7 +129,8 @@ class NavGrid:
         aabbs = geom_world_aabbs(model)
         self.occupied = ~inside
         for i, name in enumerate(names):
-            if name.startswith(("floor_", "ceiling_")):
+            # floors (scenes/floors.py) and ceilings never block; a plane has no finite box
+            if is_floor_name(name) or name.startswith("ceiling_") or is_plane(model, i):
                 continue
             if model.geom_contype[i] == 0 and model.geom_conaffinity[i] == 0:
                 continue
@@ -305,15 +308,17 @@ def scene_file_checks(
 ) -> tuple[list[str], list[str]]:
     """(errors, warnings) a hand-made scene can have beyond `validate_model`'s checks."""
     from objnav_mj.constants import TARGET_CATEGORIES
-    from objnav_mj.scenes.derive import UNKNOWN_ROOM, derive_metadata, is_floor_geom
+    from objnav_mj.scenes.derive import UNKNOWN_ROOM, derive_metadata
 
     errors: list[str] = []
     warnings: list[str] = []
     names = geom_names(model)
-    if not any(is_floor_geom(n) for n in names):
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    if not floor_geoms(model, data):
         errors.append(
-            "no walkable floor: no geom is named floor_* (the agent stands on floor_* geoms; "
-            "without one the views are a black void)"
+            "no walkable floor: no plane facing up and no geom named floor / floor_* (the "
+            "agent stands on the floor; without one the views are a black void)"
         )
     for g, name in enumerate(names):
         if name.lower().startswith("obj") and not OBJECT_GEOM_RE.match(name):

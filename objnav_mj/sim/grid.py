@@ -1,7 +1,8 @@
 """Top-down navigable grid derived from the scene geometry; world <-> cell lives here only.
 
 Cell (i, j) covers x in [x0 + j*c, x0 + (j+1)*c), y in [y0 + i*c, y0 + (i+1)*c): rows follow
-+y, columns +x. A cell is navigable when it lies over a `floor_*` geom and its centre is more
++y, columns +x. A cell is navigable when it lies over a floor geom (objnav_mj/scenes/floors.py:
+named `floor_*`, or a plane facing up, bounded by the house) and its centre is more
 than `agent_radius + cell` from every obstacle cell. Obstacles are the footprints of collidable
 geoms (not floor/ceiling/agent) whose z extent meets the agent's obstacle band
 [obstacle_min_height, agent_height] above the floor. The extra cell of clearance makes the grid
@@ -24,9 +25,11 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 from scipy import ndimage
+from shapely.geometry import box
 
 from objnav_mj.constants import MAX_STEP_UP
 from objnav_mj.mj import mujoco
+from objnav_mj.scenes.floors import floor_geoms, is_plane, plane_height, plane_polygon
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.footprint import Footprint, geom_footprint
 from objnav_mj.sim.surface import SurfaceMap
@@ -141,14 +144,22 @@ def build_navigable_grid(
     )
     exclude = exclude_geoms or set()
     band_lo, band_hi = floor_z + config.obstacle_min_height, floor_z + config.agent_height
+    floor_set = set(floor_geoms(model, data))
+    house = box(bounds_min[0], bounds_min[1], bounds_max[0], bounds_max[1])
     floors, obstacles = [], []
     for g, name in enumerate(_geom_names(model)):
         if g in exclude:
             continue
+        if g in floor_set and is_plane(model, g):  # a ground plane: bounded by the house
+            poly = plane_polygon(model, data, g, house)
+            if poly is not None:
+                z = plane_height(data, g)
+                floors.append(Footprint(z, z, polygon=poly))
+            continue
         fp = geom_footprint(model, data, g)
         if fp is None:
             continue
-        if name.startswith("floor_"):
+        if g in floor_set:
             floors.append(fp)
         elif name.startswith("ceiling_"):
             continue

@@ -20,6 +20,7 @@ import numpy as np
 
 from objnav_mj.constants import MAX_STEP_UP, STAIR_WALKABLE_PARTS, STOREY_HEIGHT
 from objnav_mj.mj import mujoco
+from objnav_mj.scenes.floors import is_floor_name
 from objnav_mj.sim.footprint import geom_footprint
 
 _FLOOR_RE = re.compile(r"^floor_s(?P<k>\d+)_")
@@ -37,7 +38,7 @@ def walkable_kind(name: str) -> tuple[str, int] | None:
     m = _FLOOR_RE.match(name)
     if m is not None:
         return ("floor", int(m.group("k")))
-    if name.startswith("floor_"):
+    if is_floor_name(name):
         return ("floor", 0)
     return None
 

@@ -165,3 +165,66 @@ def test_hand_written_scene_goes_through_every_command_without_metadata(scene_di
     res = cli("show", "scene", "byo/flat.xml", "--out", "plan.png")
     assert res.exit_code == 0 and (root / "plan.png").is_file()
     assert not (scene_dir / "flat.json").exists()  # nothing wrote a sidecar behind our back
+
+
+PLANE = '<geom name="{name}" type="plane" size="{size}" material="floor"/>'
+FLOOR_BOX = '<geom name="floor_0" type="box" pos="3 2 -0.05" size="3 2 0.05" material="floor"/>'
+WALLS = (-0.1, -0.1, 6.1, 4.1)  # x/y box of the outer faces of the flat's walls
+
+
+@pytest.mark.parametrize(
+    ("name", "size"),
+    [("floor", "0 0 0.1"), ("floor_0", "0 0 0.1"), ("ground", "400 400 0.1"), ("", "0 0 1")],
+)
+def test_a_ground_plane_is_the_floor_bounded_by_the_walls(scene_dir, name, size):
+    from objnav_mj.scenes.derive import derive_metadata
+    from objnav_mj.scenes.validate import load_model
+
+    xml = edit(scene_dir, FLOOR_BOX, PLANE.format(name=name, size=size).replace('name=""', ""))
+    rep = validate_scene(xml)
+    assert rep.ok, rep.problems
+    meta = derive_metadata(load_model(xml))
+    assert (*meta.bounds_min, *meta.bounds_max) == pytest.approx(WALLS, abs=1e-6)
+    assert len(meta.rooms) == 1 and meta.floor_z == 0.0
+
+
+def test_a_plane_floor_gives_the_box_floors_grid(scene_dir, tmp_path):
+    from objnav_mj.sim.config import SimConfig
+    from objnav_mj.sim.world import World
+
+    boxed = World(scene_dir / "flat.xml", SimConfig()).grid
+    planed_dir = tmp_path / "planed"
+    shutil.copytree(scene_dir, planed_dir)
+    xml = edit(planed_dir, FLOOR_BOX, PLANE.format(name="floor", size="0 0 0.1"))
+    planed = World(xml, SimConfig()).grid
+    assert planed.shape[0] < 200 and planed.shape[1] < 200  # sized by the walls, not the plane
+    inside = boxed.navigable.sum()
+    assert abs(int(planed.navigable.sum()) - int(inside)) <= 0.05 * inside
+
+
+def test_scenes_in_subfolders_are_found_and_includes_are_not_scenes(scene_dir, tmp_path):
+    tree = tmp_path / "tree"
+    shutil.copytree(scene_dir, tree / "site_a" / "flat_a")
+    (tree / "site_a" / "flat_a" / "flat.xml").rename(tree / "site_a" / "flat_a" / "a.xml")
+    shutil.copytree(scene_dir, tree / "site_b")
+    part = tree / "site_b" / "parts" / "crate.xml"
+    part.parent.mkdir()
+    part.write_text(
+        '<mujoco><geom name="crate2" type="box" pos="4.5 1.5 .2" size=".2 .2 .2"/></mujoco>'
+    )
+    xml = tree / "site_b" / "flat.xml"
+    xml.write_text(
+        xml.read_text().replace(
+            "<worldbody>", '<worldbody>\n    <include file="parts/crate.xml"/>', 1
+        )
+    )
+    res = cli("validate", str(tree))
+    assert res.exit_code == 0, res.output
+    assert "2/2 scenes valid" in res.output and "crate.xml" not in res.output
+    out = tmp_path / "eps.json.gz"
+    res = cli("generate", "episodes", "--scenes", str(tree), "--per-scene", "2", "--out", str(out))
+    assert res.exit_code == 0, res.output
+    from objnav_mj.episodes.schema import load_episodes
+
+    ids = sorted({e.scene_id for e in load_episodes(out)})
+    assert ids == ["tree/site_a/flat_a/a.xml", "tree/site_b/flat.xml"]
