@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from objnav_mj.agent import DetectorConfig, SemanticDetector
+from objnav_mj.agent import Detector, DetectorConfig, SemanticDetector
 from objnav_mj.bench.agent_api import EpisodeStart
 from objnav_mj.types import Action, Observation
 
@@ -25,10 +25,14 @@ class DepthWanderer:
     def reset(self, episode: EpisodeStart) -> None:
         self.goal = episode.objectgoal
         self.rng = np.random.default_rng(episode.seed)
-        self.detector = SemanticDetector(DetectorConfig(kind="gt_noisy"))  # its noise model
+        self.detector = self.make_detector()
         self.turn = Action.TURN_LEFT
         self.last: tuple[Action, np.ndarray] | None = None  # previous action and GPS
         self.mode = "wander"
+
+    def make_detector(self) -> Detector:
+        """The semantic sensor through its noise model (it reads obs.semantic)."""
+        return SemanticDetector(DetectorConfig(kind="gt_noisy"))
 
     def act(self, obs: Observation) -> Action:
         gps = np.asarray(obs.gps, dtype=float)

@@ -1,18 +1,59 @@
 """The interface a custom agent implements to be evaluated like the built-in ones.
 
-An agent sees observations only (`objnav_mj.types.Observation`: RGB, depth, semantic image,
-GPS, compass, goal name, intrinsics) and answers one `objnav_mj.types.Action` per step:
+An agent sees observations only and answers one `objnav_mj.types.Action` per step:
 
     class MyAgent:
+        needs_semantic = False                # optional: see below
         def reset(self, episode: EpisodeStart) -> None: ...
         def act(self, obs: Observation) -> Action | int: ...
 
     def make_agent() -> MyAgent: ...        # objnav-bench run --agent my_pkg.my_module:make_agent
 
+`EpisodeStart` (at `reset`): `episode_id: str`; `objectgoal: str` (a category name, e.g.
+"chair"); `intrinsics: CameraIntrinsics`; `camera_height: float` (metres above the floor);
+`seed: int` (draw every random choice of the episode from it); `max_steps: int` (the episode
+ends after this many actions, STOP included).
+
+`objnav_mj.types.Observation` (at every `act`): `rgb: np.ndarray` (uint8, H x W x 3);
+`depth: np.ndarray` (float32, H x W, metres along the optical axis, 0.0 outside
+[min_depth, max_depth]); `semantic: np.ndarray` (int32, H x W, instance ids, -1 for none);
+`gps: np.ndarray` (float32, (2,) x, y metres from the start in the start frame, x forward,
+y left; (3,) with z when `sim.gps_dimensionality=3`); `compass: float` (radians, heading
+relative to the start, counter-clockwise positive); `objectgoal: str`; `intrinsics:
+CameraIntrinsics` (`width: int`, `height: int` pixels, `hfov: float` radians, `min_depth`,
+`max_depth: float` metres; properties `fx`, `fy`, `cx`, `cy`); `camera_height: float`
+(metres); `semantic_categories: dict[int, str]` (instance id -> category, for detectors of
+the semantic image); `camera_pitch: float` (radians, positive up; 0 unless look actions are
+on).
+
+The gym env (`gym.make("objnav_mj/ObjectNav-v0")`) gives the same data as a dict of arrays,
+because gymnasium spaces (and vector envs, which stack them) need fixed-shape arrays and
+integers: `objectgoal` is an int index into `env.unwrapped.categories`, `compass` a float32
+array of shape (1,), `camera_pitch` (with look actions) a (1,) array, and there are no
+`intrinsics`, `camera_height` or `semantic_categories` keys (constants of the env:
+`env.unwrapped.intrinsics`, `env.unwrapped.config.camera_height`).
+`env.unwrapped.agent_observation(obs)` turns that dict into this `Observation`; the runner
+does exactly that for every agent.
+
+`needs_semantic`: the semantic image costs a second render pass of the whole frame, about as
+much as the RGB-D frame itself (docs/simulator.md, "Render only what is used"). The runner
+asks `objnav_mj.types.needs_semantic(agent)` before every step and the simulator renders it
+only when True; an agent that declares nothing is assumed to read it. An agent that never
+reads `obs.semantic` (its own RGB-D model, or the built-in learned detector) should set
+`needs_semantic = False` (an attribute or a property, which may change per step); the image
+is then all -1. The built-in detectors are usable from any agent:
+`objnav_mj.agent.make_detector(DetectorConfig())` is the benchmark's learned RGB-D net
+(`needs_semantic` False), `SemanticDetector(DetectorConfig(kind="gt_noisy"))` the semantic
+sensor through its noise model (True); both have `detect(obs, rng) -> list[Detection]`
+(`category: str`, `confidence: float`, `mask: np.ndarray` bool H x W).
+`examples/learned_detector_agent.py` is an agent built on the learned one.
+
 The factory is called once per worker process, with no arguments; `reset` starts every
 episode. Workers are separate processes, so the factory is passed to them by name
 (`module:attribute`) and must be importable there: defined at the top level of a module on
-`sys.path` (the current directory is added), not a lambda, a closure or `__main__`.
+`sys.path` (the current directory is added), not a lambda, a closure or `__main__`. The
+run's identity records the factory's source (`factory_source`): a changed agent module is
+refused on an existing run directory, like a changed configuration.
 
 Optional hooks, read after every step or at the episode's end when the agent has them:
 
@@ -37,7 +78,7 @@ from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 from objnav_mj.errors import ObjnavError
-from objnav_mj.types import Action, CameraIntrinsics, Observation
+from objnav_mj.types import Action, CameraIntrinsics, Observation, needs_semantic
 
 
 class AgentFactoryError(ObjnavError, ValueError):
@@ -207,6 +248,12 @@ class CustomAgentRunner:
                 )
         self.step_records: list[Any] = []
         self.episode_id = ""
+
+    @property
+    def needs_semantic(self) -> bool:
+        """The wrapped agent's `needs_semantic` (undeclared: True): the runner renders the
+        semantic image only for an agent that reads it."""
+        return needs_semantic(self.agent)
 
     def start(self, episode_id: str) -> None:
         """The next reset belongs to this episode."""

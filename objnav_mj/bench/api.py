@@ -27,6 +27,9 @@ def evaluate(
 ) -> Any:  # noqa: ANN401 - objnav_mj.bench.runner.RunSummary (imported lazily)
     """Evaluate an agent and return the run's `RunSummary` (run_dir, records, SR, SPL).
 
+    Units: `summary.success_rate` and `summary.spl` are fractions in [0, 1] (0.693, where the
+    CLI and the reports print 69.3 %); `total`, `skipped` and `ran` count episodes.
+
     `agent_factory`: a zero-argument callable returning a `BenchAgent` (see
     `objnav_mj.bench.agent_api`; it must be importable by name, since workers are processes),
     its `"module:attribute"` name, or a built-in agent name (objnav_mj/variants.py: full,

@@ -37,7 +37,9 @@ MAX_PARSE_FAILURE_RATE = 0.5
 
 @dataclass
 class RunSummary:
-    """What a finished (or resumed) run did."""
+    """What a finished (or resumed) run did. `total`, `skipped` (resumed) and `ran` count
+    episodes; `success_rate`, `spl` and `parse_failure_rate` are fractions in [0, 1] (the CLI
+    and the reports print SR and SPL x 100, as percent)."""
 
     run_dir: Path
     total: int
@@ -47,12 +49,12 @@ class RunSummary:
 
     @property
     def success_rate(self) -> float:
-        """Fraction of recorded episodes that succeeded."""
+        """Fraction (0-1, not percent) of the recorded episodes that succeeded."""
         return sum(r["success"] for r in self.records) / max(len(self.records), 1)
 
     @property
     def spl(self) -> float:
-        """Mean SPL of the recorded episodes."""
+        """Mean SPL of the recorded episodes, a fraction in [0, 1] (not percent)."""
         return sum(r["spl"] for r in self.records) / max(len(self.records), 1)
 
     @property

@@ -75,6 +75,36 @@ def wanderer_cli_run(tmp_path_factory, mini_split) -> Path:
     return out
 
 
+def test_the_learned_detector_example_runs_through_the_cli_on_mini(tmp_path):
+    from objnav_mj.bench.agent_api import CustomAgentRunner
+
+    spec = "examples.learned_detector_agent:make_agent"
+    assert CustomAgentRunner(spec, 10).needs_semantic is False  # no semantic pass for it
+    assert CustomAgentRunner(WANDERER, 10).needs_semantic is True  # undeclared: rendered
+    out = tmp_path / "learned"
+    res = cli(
+        "run",
+        "--agent",
+        spec,
+        "--split",
+        "mini",
+        "--max-episodes",
+        "1",
+        "--workers",
+        "1",
+        "--no-progress",
+        "--out",
+        str(out),
+        "sim.max_steps=30",
+    )
+    assert res.exit_code == 0, res.output
+    assert "1/1 episodes" in res.output
+    (record,) = read_records(out)
+    assert set(RECORD_FIELDS) <= set(record) and record["num_steps"] <= 30
+    steps = read_step_file(out, record["episode_id"])["agent_steps"]
+    assert {s["mode"] for s in steps} <= {"wander", "goal"}
+
+
 def test_example_agent_meets_the_protocol():
     from examples.depth_wanderer import make_agent
 
