@@ -115,8 +115,9 @@ def scene_metadata(xml_path: Path, out: Path | None, force: bool) -> None:
     """Write the metadata sidecar derived from a scene's MJCF, for you to edit.
 
     Objects come from geoms named obj<instance_id>_<category>[_<part>], one room of type
-    `unknown` per floor_* geom: rename the room types (bedroom, kitchen, ...) and split rooms
-    as you like, then run `objnav-bench validate` on the scene.
+    `unknown` per floor geom (floor_*, or a plane facing up cut to the walls): rename the
+    room types (bedroom, kitchen, ...) and split rooms as you like, then run
+    `objnav-bench validate` on the scene.
     """
     from objnav_mj.scenes.derive import derive_metadata
     from objnav_mj.scenes.metadata import SceneFileError, metadata_path_for, save_metadata

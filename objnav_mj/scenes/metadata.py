@@ -7,7 +7,8 @@ Geom naming convention (also what a bring-your-own scene must follow):
 `instance_id` is a non-negative integer unique in the scene, `category` a lower-case name that
 may contain underscores (tv_monitor); the optional part name is free text after the category
 when the category is known, otherwise everything after the id is the category. Structural geoms
-are named `floor_*`, `wall_*`, `ceiling_*`, `door_*`; they are obstacles but not objects.
+are named `floor_*`, `wall_*`, `ceiling_*`, `door_*`; they are obstacles but not objects (a
+plane facing up is a floor whatever its name: scenes/floors.py).
 """
 
 from __future__ import annotations
