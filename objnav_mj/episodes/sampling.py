@@ -1,7 +1,8 @@
 """Episode sampling v1: start poses, balanced goal categories, reachable goals with view points.
 
 Kept byte-identical for the v1 splits; it knows one storey only (the v2 sampler is
-`sampling_v2.py`). `generate_episodes_for_dir` picks the sampler by number.
+`sampling_v2.py`). `generate_episodes_for_dir` picks the sampler by number, by default the
+one of the scenes' generator version (sampler_choice.py).
 """
 
 from __future__ import annotations
