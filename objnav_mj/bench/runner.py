@@ -22,6 +22,7 @@ from objnav_mj.bench.rundir import (
     RunDirError,
     prepare_run_dir,
     release_run_dir,
+    scene_generator_version,
     scenes_sha256,
     sha256_file,
 )
@@ -36,7 +37,9 @@ MAX_PARSE_FAILURE_RATE = 0.5
 
 @dataclass
 class RunSummary:
-    """What a finished (or resumed) run did."""
+    """What a finished (or resumed) run did. `total`, `skipped` (resumed) and `ran` count
+    episodes; `success_rate`, `spl` and `parse_failure_rate` are fractions in [0, 1] (the CLI
+    and the reports print SR and SPL x 100, as percent)."""
 
     run_dir: Path
     total: int
@@ -46,12 +49,12 @@ class RunSummary:
 
     @property
     def success_rate(self) -> float:
-        """Fraction of recorded episodes that succeeded."""
+        """Fraction (0-1, not percent) of the recorded episodes that succeeded."""
         return sum(r["success"] for r in self.records) / max(len(self.records), 1)
 
     @property
     def spl(self) -> float:
-        """Mean SPL of the recorded episodes."""
+        """Mean SPL of the recorded episodes, a fraction in [0, 1] (not percent)."""
         return sum(r["spl"] for r in self.records) / max(len(self.records), 1)
 
     @property
@@ -182,7 +185,8 @@ def run_benchmark(
     episodes_file, scenes_root = resolve_data_paths(config)
     scene_ids = [e.scene_id for e in episodes]
     digest = (sha256_file(episodes_file), scenes_sha256(scenes_root, scene_ids))
-    prepare_run_dir(run_dir, config, episodes_file, digest[1])
+    generator = scene_generator_version(episodes_file, scenes_root, scene_ids)
+    prepare_run_dir(run_dir, config, episodes_file, digest[1], generator)
     done = records_by_id(read_records(run_dir, repair=True))
     for stale in (run_dir / STEPS_DIR).glob(".*.tmp"):  # a killed worker's half-written file
         stale.unlink(missing_ok=True)
