@@ -1,242 +1,66 @@
-"""Furniture models built from MuJoCo primitives, varied in size, shape and colour per instance.
+"""Generator v1's furniture catalogue: the models of the goal categories and their companions,
+varied in size, shape and colour per instance.
 
-Every model is described in its own frame: footprint centred near the origin, floor at z = 0,
-front facing local +y (so a model placed against a wall looks into the room). A model is plain
-data (a list of `Part`s); the MJCF writer turns parts into geoms named
-`obj<id>_<category>_<part>`. Parts are axis-aligned boxes, spheres, ellipsoids and cylinders
-or capsules along x, y or z, so bounding boxes are exact for boxes and tight for the rest.
+A model is plain data (a list of `Part`s, see `furniture_parts.py`); the MJCF writer turns parts
+into geoms named `obj<id>_<category>_<part>`. A model placed against a wall looks into the room
+(its front faces local +y).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
-
 import numpy as np
 
-RGBA = tuple[float, float, float, float]
-Vec3 = tuple[float, float, float]
-
-WOODS = [
-    (0.55, 0.38, 0.22),
-    (0.42, 0.27, 0.15),
-    (0.72, 0.56, 0.38),
-    (0.30, 0.19, 0.12),
-    (0.82, 0.72, 0.56),
-    (0.62, 0.45, 0.30),
-]
-FABRICS = [
-    (0.22, 0.33, 0.55),
-    (0.58, 0.24, 0.20),
-    (0.33, 0.45, 0.30),
-    (0.50, 0.50, 0.53),
-    (0.68, 0.56, 0.40),
-    (0.20, 0.21, 0.24),
-    (0.58, 0.33, 0.48),
-    (0.15, 0.42, 0.45),
-]
-PAINTS = [
-    (0.93, 0.93, 0.91),
-    (0.85, 0.86, 0.88),
-    (0.25, 0.27, 0.30),
-    (0.60, 0.68, 0.72),
-    (0.78, 0.73, 0.64),
-    (0.40, 0.48, 0.38),
-]
-COVERS = [
-    (0.30, 0.42, 0.65),
-    (0.70, 0.35, 0.30),
-    (0.45, 0.60, 0.42),
-    (0.80, 0.72, 0.55),
-    (0.62, 0.45, 0.65),
-    (0.85, 0.85, 0.80),
-    (0.35, 0.60, 0.62),
-]
-METALS = [(0.72, 0.73, 0.75), (0.55, 0.56, 0.58), (0.18, 0.18, 0.20)]
-CERAMIC = (0.95, 0.95, 0.94)
-GREENS = [(0.16, 0.45, 0.16), (0.22, 0.52, 0.20), (0.12, 0.36, 0.14), (0.30, 0.55, 0.22)]
-POTS = [(0.70, 0.36, 0.22), (0.90, 0.90, 0.88), (0.35, 0.35, 0.38), (0.55, 0.42, 0.30)]
-STONE = [(0.85, 0.85, 0.82), (0.25, 0.25, 0.27), (0.62, 0.58, 0.52), (0.92, 0.90, 0.86)]
-RUGS = [
-    (0.60, 0.20, 0.18),
-    (0.20, 0.28, 0.50),
-    (0.75, 0.68, 0.52),
-    (0.35, 0.45, 0.35),
-    (0.50, 0.40, 0.55),
-]
-
-SCREEN_MATERIAL = "mat_screen"
-LAMPSHADE_MATERIAL = "mat_lampshade"
-MIRROR_MATERIAL = "mat_mirror"
-
-
-@dataclass(frozen=True)
-class Part:
-    """One geom of a model in the model frame (MuJoCo half-sizes)."""
-
-    name: str
-    kind: str  # box | cylinder | capsule | sphere | ellipsoid | lathe (v2: a revolved mesh)
-    pos: Vec3
-    size: tuple[float, ...]
-    rgba: RGBA
-    axis: str = "z"  # long axis of cylinders and capsules
-    material: str | None = None
-    profile: tuple[tuple[float, float], ...] = ()  # lathe: (radius, z) about pos, bottom first
-
-    def half_extents(self) -> Vec3:
-        """Half extents of the part's axis-aligned bounding box in the model frame."""
-        if self.kind == "lathe":
-            return (self.size[0], self.size[0], self.size[1])
-        if self.kind in ("box", "ellipsoid"):
-            return (self.size[0], self.size[1], self.size[2])
-        if self.kind == "sphere":
-            return (self.size[0],) * 3
-        r, h = self.size[0], self.size[1] + (self.size[0] if self.kind == "capsule" else 0.0)
-        return {"x": (h, r, r), "y": (r, h, r), "z": (r, r, h)}[self.axis]
-
-
-@dataclass
-class FurnitureModel:
-    """A piece of furniture: category, variant and parts; `collide` False for flat rugs;
-    `wall_mounted` for things hung on a wall (they occupy no floor)."""
-
-    category: str
-    variant: str
-    parts: list[Part] = field(default_factory=list)
-    collide: bool = True
-    wall_mounted: bool = False
-
-    def aabb(self) -> tuple[Vec3, Vec3]:
-        """Bounding box of all parts in the model frame."""
-        lo = np.full(3, np.inf)
-        hi = np.full(3, -np.inf)
-        for p in self.parts:
-            c, h = np.array(p.pos), np.array(p.half_extents())
-            lo, hi = np.minimum(lo, c - h), np.maximum(hi, c + h)
-        return (tuple(lo.tolist()), tuple(hi.tolist()))  # type: ignore[return-value]
-
-    @property
-    def height(self) -> float:
-        return self.aabb()[1][2]
-
-
-def _c(
-    rng: np.random.Generator,
-    palette: list[tuple[float, float, float]],
-    jitter: float = 0.04,
-    alpha: float = 1.0,
-) -> RGBA:
-    """A palette colour with a little per-instance jitter."""
-    base = np.array(palette[int(rng.integers(len(palette)))])
-    col = np.clip(base + rng.uniform(-jitter, jitter, 3), 0.0, 1.0)
-    return (round(float(col[0]), 3), round(float(col[1]), 3), round(float(col[2]), 3), alpha)
-
-
-def _shade(c: RGBA, f: float) -> RGBA:
-    return (
-        round(min(c[0] * f, 1.0), 3),
-        round(min(c[1] * f, 1.0), 3),
-        round(min(c[2] * f, 1.0), 3),
-        c[3],
-    )
-
-
-def _u(rng: np.random.Generator, lo: float, hi: float) -> float:
-    return round(float(rng.uniform(lo, hi)), 3)
-
-
-def box(
-    name: str,
-    x0: float,
-    y0: float,
-    z0: float,
-    x1: float,
-    y1: float,
-    z1: float,
-    rgba: RGBA,
-    material: str | None = None,
-) -> Part:
-    """A box given by its corners (easier to read than centre + half sizes)."""
-    return Part(
-        name,
-        "box",
-        ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2),
-        ((x1 - x0) / 2, (y1 - y0) / 2, (z1 - z0) / 2),
-        rgba,
-        material=material,
-    )
-
-
-def cyl(
-    name: str,
-    x: float,
-    y: float,
-    z: float,
-    r: float,
-    half: float,
-    rgba: RGBA,
-    axis: str = "z",
-    kind: str = "cylinder",
-    material: str | None = None,
-) -> Part:
-    return Part(name, kind, (x, y, z), (r, half), rgba, axis=axis, material=material)
-
-
-def lathe(
-    name: str, x: float, y: float, z0: float, profile: list[tuple[float, float]], rgba: RGBA
-) -> Part:
-    """A solid of revolution about the vertical through (x, y): `profile` lists (radius, height
-    above z0) from the bottom up (the mesh is built with trimesh by the MJCF writer)."""
-    top = max(z for _, z in profile)
-    half = top / 2
-    prof = tuple((round(r, 4), round(z - half, 4)) for r, z in profile)
-    rmax = max(r for r, _ in profile)
-    return Part(name, "lathe", (x, y, round(z0 + half, 4)), (rmax, half), rgba, profile=prof)
-
-
-def _legs(
-    prefix: str,
-    hw: float,
-    hd: float,
-    h: float,
-    t: float,
-    rgba: RGBA,
-    inset: float = 0.0,
-    round_legs: bool = False,
-) -> list[Part]:
-    parts = []
-    for k, (sx, sy) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
-        x, y = sx * (hw - inset - t), sy * (hd - inset - t)
-        if round_legs:
-            parts.append(cyl(f"{prefix}{k}", x, y, h / 2, t, h / 2, rgba))
-        else:
-            parts.append(box(f"{prefix}{k}", x - t, y - t, 0, x + t, y + t, h, rgba))
-    return parts
+from objnav_mj.scenes.furniture_parts import (
+    CERAMIC,
+    COVERS,
+    FABRICS,
+    GREENS,
+    LAMPSHADE_MATERIAL,
+    METALS,
+    MIRROR_MATERIAL,
+    PAINTS,
+    POTS,
+    RGBA,
+    RUGS,
+    SCREEN_MATERIAL,
+    STONE,
+    WOODS,
+    Builder,
+    FurnitureModel,
+    Part,
+    box,
+    cyl,
+    draw,
+    lathe,
+    legs,
+    shade,
+    tone,
+)
 
 
 def chair(rng: np.random.Generator, variant: str = "dining") -> FurnitureModel:
     if variant == "arm":
-        w, d = _u(rng, 0.75, 0.9), _u(rng, 0.75, 0.88)
-        fab = _c(rng, FABRICS)
+        w, d = draw(rng, 0.75, 0.9), draw(rng, 0.75, 0.88)
+        fab = tone(rng, FABRICS)
         hw, hd = w / 2, d / 2
-        arm_w = _u(rng, 0.10, 0.16)
+        arm_w = draw(rng, 0.10, 0.16)
         parts = [
             box("base", -hw, -hd, 0.06, hw, hd, 0.40, fab),
             box(
-                "seat", -hw + arm_w, -hd + 0.18, 0.40, hw - arm_w, hd - 0.02, 0.47, _shade(fab, 1.1)
+                "seat", -hw + arm_w, -hd + 0.18, 0.40, hw - arm_w, hd - 0.02, 0.47, shade(fab, 1.1)
             ),
-            box("back", -hw, -hd, 0.40, hw, -hd + 0.18, _u(rng, 0.85, 1.0), _shade(fab, 0.9)),
+            box("back", -hw, -hd, 0.40, hw, -hd + 0.18, draw(rng, 0.85, 1.0), shade(fab, 0.9)),
             box("arm0", -hw, -hd + 0.18, 0.40, -hw + arm_w, hd, 0.62, fab),
             box("arm1", hw - arm_w, -hd + 0.18, 0.40, hw, hd, 0.62, fab),
         ]
-        parts += _legs("leg", hw, hd, 0.06, 0.025, _c(rng, WOODS), round_legs=True)
+        parts += legs("leg", hw, hd, 0.06, 0.025, tone(rng, WOODS), round_legs=True)
         return FurnitureModel("chair", variant, parts)
     if variant == "office":
-        w = _u(rng, 0.5, 0.6)
+        w = draw(rng, 0.5, 0.6)
         hw = w / 2
-        col = _c(rng, [(0.12, 0.12, 0.14), (0.25, 0.3, 0.45), (0.45, 0.12, 0.12)])
-        metal = _c(rng, METALS)
-        seat_z = _u(rng, 0.45, 0.5)
+        col = tone(rng, [(0.12, 0.12, 0.14), (0.25, 0.3, 0.45), (0.45, 0.12, 0.12)])
+        metal = tone(rng, METALS)
+        seat_z = draw(rng, 0.45, 0.5)
         return FurnitureModel(
             "chair",
             variant,
@@ -250,14 +74,14 @@ def chair(rng: np.random.Generator, variant: str = "dining") -> FurnitureModel:
                 box("backpost", -0.03, -hw, seat_z + 0.05, 0.03, -hw + 0.04, seat_z + 0.14, metal),
             ],
         )
-    w, d = _u(rng, 0.42, 0.50), _u(rng, 0.44, 0.52)
+    w, d = draw(rng, 0.42, 0.50), draw(rng, 0.44, 0.52)
     hw, hd = w / 2, d / 2
-    seat_z = _u(rng, 0.43, 0.48)
-    wood = _c(rng, WOODS)
-    seat_col = _c(rng, FABRICS) if rng.random() < 0.5 else _shade(wood, 1.1)
-    back_top = seat_z + _u(rng, 0.38, 0.50)
+    seat_z = draw(rng, 0.43, 0.48)
+    wood = tone(rng, WOODS)
+    seat_col = tone(rng, FABRICS) if rng.random() < 0.5 else shade(wood, 1.1)
+    back_top = seat_z + draw(rng, 0.38, 0.50)
     parts = [box("seat", -hw, -hd, seat_z - 0.05, hw, hd, seat_z, seat_col)]
-    parts += _legs("leg", hw, hd, seat_z - 0.05, 0.02, wood, round_legs=bool(rng.random() < 0.5))
+    parts += legs("leg", hw, hd, seat_z - 0.05, 0.02, wood, round_legs=bool(rng.random() < 0.5))
     if rng.random() < 0.5:
         parts.append(box("back", -hw, -hd, seat_z, hw, -hd + 0.04, back_top, wood))
     else:
@@ -268,13 +92,13 @@ def chair(rng: np.random.Generator, variant: str = "dining") -> FurnitureModel:
 
 
 def sofa(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d = _u(rng, 1.6, 2.3), _u(rng, 0.82, 0.95)
+    w, d = draw(rng, 1.6, 2.3), draw(rng, 0.82, 0.95)
     hw, hd = w / 2, d / 2
-    fab = _c(rng, FABRICS)
-    arm_w, back_d = _u(rng, 0.12, 0.22), _u(rng, 0.18, 0.25)
-    seat_top, back_top, arm_top = _u(rng, 0.42, 0.47), _u(rng, 0.78, 0.9), _u(rng, 0.55, 0.65)
+    fab = tone(rng, FABRICS)
+    arm_w, back_d = draw(rng, 0.12, 0.22), draw(rng, 0.18, 0.25)
+    seat_top, back_top, arm_top = draw(rng, 0.42, 0.47), draw(rng, 0.78, 0.9), draw(rng, 0.55, 0.65)
     parts = [
-        box("base", -hw, -hd, 0.08, hw, hd, seat_top - 0.1, _shade(fab, 0.85)),
+        box("base", -hw, -hd, 0.08, hw, hd, seat_top - 0.1, shade(fab, 0.85)),
         box("back", -hw, -hd, seat_top - 0.1, hw, -hd + back_d, back_top, fab),
         box("arm0", -hw, -hd + back_d, seat_top - 0.1, -hw + arm_w, hd, arm_top, fab),
         box("arm1", hw - arm_w, -hd + back_d, seat_top - 0.1, hw, hd, arm_top, fab),
@@ -292,26 +116,26 @@ def sofa(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 x0 + span - 0.01,
                 hd - 0.01,
                 seat_top,
-                _shade(fab, 1.12),
+                shade(fab, 1.12),
             )
         )
-    parts += _legs("leg", hw, hd, 0.08, 0.025, _c(rng, WOODS), inset=0.02, round_legs=True)
+    parts += legs("leg", hw, hd, 0.08, 0.025, tone(rng, WOODS), inset=0.02, round_legs=True)
     return FurnitureModel("sofa", variant, parts)
 
 
 def bed(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     w = float(rng.choice([0.95, 1.2, 1.45, 1.65, 1.85]))
-    length = _u(rng, 2.05, 2.2)
+    length = draw(rng, 2.05, 2.2)
     hw, hl = w / 2, length / 2
-    wood = _c(rng, WOODS)
-    sheet = _c(rng, [(0.95, 0.95, 0.93), (0.85, 0.88, 0.92), (0.93, 0.9, 0.82)], 0.02)
-    cover = _c(rng, COVERS)
-    frame_top = _u(rng, 0.25, 0.32)
-    mat_top = frame_top + _u(rng, 0.18, 0.24)
-    head_top = _u(rng, 0.95, 1.25)
+    wood = tone(rng, WOODS)
+    sheet = tone(rng, [(0.95, 0.95, 0.93), (0.85, 0.88, 0.92), (0.93, 0.9, 0.82)], 0.02)
+    cover = tone(rng, COVERS)
+    frame_top = draw(rng, 0.25, 0.32)
+    mat_top = frame_top + draw(rng, 0.18, 0.24)
+    head_top = draw(rng, 0.95, 1.25)
     parts = [
         box("frame", -hw, -hl + 0.06, 0.05, hw, hl, frame_top, wood),
-        box("headboard", -hw - 0.02, -hl, 0.0, hw + 0.02, -hl + 0.06, head_top, _shade(wood, 0.9)),
+        box("headboard", -hw - 0.02, -hl, 0.0, hw + 0.02, -hl + 0.06, head_top, shade(wood, 0.9)),
         box("mattress", -hw + 0.03, -hl + 0.08, frame_top, hw - 0.03, hl - 0.03, mat_top, sheet),
         box(
             "blanket",
@@ -324,7 +148,7 @@ def bed(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
             cover,
         ),
     ]
-    parts += _legs("leg", hw, hl, 0.05, 0.03, wood, round_legs=False)
+    parts += legs("leg", hw, hl, 0.05, 0.03, wood, round_legs=False)
     n_pillows = 1 if w < 1.3 else 2
     pw = (w - 0.2) / n_pillows / 2
     for k in range(n_pillows):
@@ -344,16 +168,16 @@ def bed(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 
 def toilet(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    white = _c(rng, [CERAMIC], 0.02)
-    seat = white if rng.random() < 0.6 else _c(rng, [(0.2, 0.2, 0.2), (0.6, 0.45, 0.3)])
-    tw, td = _u(rng, 0.36, 0.44), _u(rng, 0.16, 0.2)
-    bowl_r = _u(rng, 0.17, 0.2)
+    white = tone(rng, [CERAMIC], 0.02)
+    seat = white if rng.random() < 0.6 else tone(rng, [(0.2, 0.2, 0.2), (0.6, 0.45, 0.3)])
+    tw, td = draw(rng, 0.36, 0.44), draw(rng, 0.16, 0.2)
+    bowl_r = draw(rng, 0.17, 0.2)
     by = -0.33 + td + bowl_r
     return FurnitureModel(
         "toilet",
         variant,
         [
-            box("tank", -tw / 2, -0.33, 0.38, tw / 2, -0.33 + td, _u(rng, 0.74, 0.82), white),
+            box("tank", -tw / 2, -0.33, 0.38, tw / 2, -0.33 + td, draw(rng, 0.74, 0.82), white),
             box("tanklid", -tw / 2 - 0.01, -0.34, 0.78, tw / 2 + 0.01, -0.32 + td, 0.8, white),
             box("base", -0.11, -0.33 + td - 0.05, 0.0, 0.11, by + 0.1, 0.3, white),
             Part("bowl", "ellipsoid", (0.0, by, 0.3), (bowl_r, bowl_r * 1.2, 0.12), white),
@@ -364,14 +188,14 @@ def toilet(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 def tv_monitor(rng: np.random.Generator, variant: str = "tv") -> FurnitureModel:
     if variant == "monitor":
-        w = _u(rng, 0.5, 0.65)
+        w = draw(rng, 0.5, 0.65)
     else:
-        w = _u(rng, 0.85, 1.3)
+        w = draw(rng, 0.85, 1.3)
     h = w * 9 / 16
     hw = w / 2
-    bez = _c(rng, [(0.05, 0.05, 0.06), (0.2, 0.2, 0.22), (0.8, 0.8, 0.82)], 0.02)
+    bez = tone(rng, [(0.05, 0.05, 0.06), (0.2, 0.2, 0.22), (0.8, 0.8, 0.82)], 0.02)
     z0 = 0.06 if variant == "tv" else 0.12
-    screen = _c(rng, [(0.35, 0.55, 0.8), (0.55, 0.7, 0.85), (0.3, 0.6, 0.55)], 0.05)
+    screen = tone(rng, [(0.35, 0.55, 0.8), (0.55, 0.7, 0.85), (0.3, 0.6, 0.55)], 0.05)
     return FurnitureModel(
         "tv_monitor",
         variant,
@@ -397,18 +221,18 @@ def tv_monitor(rng: np.random.Generator, variant: str = "tv") -> FurnitureModel:
 def plant(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     if variant == "small":  # a pot plant on a table or shelf (generator v2)
         return _small_plant(rng)
-    pot_r, pot_h = _u(rng, 0.12, 0.2), _u(rng, 0.22, 0.4)
-    pot = _c(rng, POTS)
-    green = _c(rng, GREENS, 0.05)
+    pot_r, pot_h = draw(rng, 0.12, 0.2), draw(rng, 0.22, 0.4)
+    pot = tone(rng, POTS)
+    green = tone(rng, GREENS, 0.05)
     parts = [
         cyl("pot", 0, 0, pot_h / 2, pot_r, pot_h / 2, pot),
         cyl("soil", 0, 0, pot_h, pot_r * 0.9, 0.01, (0.25, 0.17, 0.1, 1.0)),
     ]
     style = int(rng.integers(3))
-    top = pot_h + _u(rng, 0.35, 1.0)
+    top = pot_h + draw(rng, 0.35, 1.0)
     if style == 0:  # bush: a few spheres
         for k in range(int(rng.integers(3, 5))):
-            r = _u(rng, 0.14, 0.24)
+            r = draw(rng, 0.14, 0.24)
             ang = 2 * np.pi * k / 4 + rng.uniform(-0.3, 0.3)
             off = min(pot_r, 0.12)
             parts.append(
@@ -421,7 +245,7 @@ def plant(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                         round(pot_h + r + rng.uniform(0.0, 0.25), 3),
                     ),
                     (r,),
-                    _shade(green, float(rng.uniform(0.85, 1.15))),
+                    shade(green, float(rng.uniform(0.85, 1.15))),
                 )
             )
     else:  # tree or tall: stem and ellipsoid crowns
@@ -430,7 +254,7 @@ def plant(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
         )
         n = 1 if style == 1 else 3
         for k in range(n):
-            r = _u(rng, 0.2, 0.32) if n == 1 else _u(rng, 0.14, 0.22)
+            r = draw(rng, 0.2, 0.32) if n == 1 else draw(rng, 0.14, 0.22)
             z = top - k * 0.25 if n > 1 else top
             parts.append(
                 Part(
@@ -438,7 +262,7 @@ def plant(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                     "ellipsoid",
                     (0.0, 0.0, round(z, 3)),
                     (r, r, round(r * 1.3, 3)),
-                    _shade(green, 1.0 - 0.1 * k),
+                    shade(green, 1.0 - 0.1 * k),
                 )
             )
     return FurnitureModel("plant", variant, parts)
@@ -450,14 +274,14 @@ def _pot_profile(r: float, h: float) -> list[tuple[float, float]]:
 
 
 def _small_plant(rng: np.random.Generator) -> FurnitureModel:
-    pot_r, pot_h = _u(rng, 0.06, 0.09), _u(rng, 0.08, 0.14)
-    green = _c(rng, GREENS, 0.05)
+    pot_r, pot_h = draw(rng, 0.06, 0.09), draw(rng, 0.08, 0.14)
+    green = tone(rng, GREENS, 0.05)
     parts = [
-        lathe("pot", 0.0, 0.0, 0.0, _pot_profile(pot_r, pot_h), _c(rng, POTS)),
+        lathe("pot", 0.0, 0.0, 0.0, _pot_profile(pot_r, pot_h), tone(rng, POTS)),
         cyl("soil", 0, 0, pot_h, pot_r * 0.9, 0.005, (0.25, 0.17, 0.1, 1.0)),
     ]
     for k in range(int(rng.integers(1, 3))):
-        r = _u(rng, 0.07, 0.11)
+        r = draw(rng, 0.07, 0.11)
         dx = round((k - 0.5) * 0.05, 3) if k else 0.0
         parts.append(
             Part(
@@ -465,34 +289,34 @@ def _small_plant(rng: np.random.Generator) -> FurnitureModel:
                 "sphere",
                 (dx, 0.0, round(pot_h + r * 0.8, 3)),
                 (r,),
-                _shade(green, 1.0 - 0.1 * k),
+                shade(green, 1.0 - 0.1 * k),
             )
         )
     return FurnitureModel("plant", "small", parts)
 
 
 def table(rng: np.random.Generator, variant: str = "dining") -> FurnitureModel:
-    wood = _c(rng, WOODS)
+    wood = tone(rng, WOODS)
     if variant == "coffee":
-        w, d, h = _u(rng, 0.9, 1.2), _u(rng, 0.5, 0.65), _u(rng, 0.38, 0.45)
+        w, d, h = draw(rng, 0.9, 1.2), draw(rng, 0.5, 0.65), draw(rng, 0.38, 0.45)
     elif variant == "small":
-        w, d, h = _u(rng, 0.8, 1.0), _u(rng, 0.6, 0.75), _u(rng, 0.74, 0.77)
+        w, d, h = draw(rng, 0.8, 1.0), draw(rng, 0.6, 0.75), draw(rng, 0.74, 0.77)
     else:
-        w, d, h = _u(rng, 1.2, 1.8), _u(rng, 0.8, 0.95), _u(rng, 0.74, 0.77)
+        w, d, h = draw(rng, 1.2, 1.8), draw(rng, 0.8, 0.95), draw(rng, 0.74, 0.77)
     hw, hd = w / 2, d / 2
-    top_t = _u(rng, 0.03, 0.05)
+    top_t = draw(rng, 0.03, 0.05)
     parts = [box("top", -hw, -hd, h - top_t, hw, hd, h, wood)]
     if variant != "coffee" and rng.random() < 0.25:
         parts.append(cyl("pedestal", 0, 0, (h - top_t) / 2, 0.06, (h - top_t) / 2, wood))
         parts.append(box("foot", -hw * 0.5, -hd * 0.5, 0, hw * 0.5, hd * 0.5, 0.04, wood))
     else:
-        parts += _legs(
+        parts += legs(
             "leg",
             hw,
             hd,
             h - top_t,
             0.025,
-            _shade(wood, 0.85),
+            shade(wood, 0.85),
             inset=0.03,
             round_legs=bool(rng.random() < 0.5),
         )
@@ -516,15 +340,15 @@ def _fronted_box(
 ) -> FurnitureModel:
     """A cabinet-like box with door panels and handles on its front (+y) face."""
     hw, hd = w / 2, d / 2
-    handle = handle or _c(rng, METALS)
+    handle = handle or tone(rng, METALS)
     parts = [
-        box("plinth", -hw + 0.03, -hd, 0.0, hw - 0.03, hd - 0.04, plinth, _shade(body, 0.6)),
+        box("plinth", -hw + 0.03, -hd, 0.0, hw - 0.03, hd - 0.04, plinth, shade(body, 0.6)),
         box("body", -hw, -hd, plinth, hw, hd - 0.02, h - (0.03 if top else 0.0), body),
     ]
     if top is not None:
         parts.append(box("top", -hw, -hd, h - 0.03, hw, hd + 0.01, h, top))
     span = w / n_doors
-    front = _shade(body, 1.06)
+    front = shade(body, 1.06)
     for k in range(n_doors):
         x0 = -hw + k * span
         parts.append(
@@ -547,29 +371,29 @@ def _fronted_box(
 
 
 def cabinet(rng: np.random.Generator, variant: str = "storage") -> FurnitureModel:
-    body = _c(rng, WOODS + PAINTS)
+    body = tone(rng, WOODS + PAINTS)
     if variant == "tv_stand":
-        w, d, h = _u(rng, 1.2, 1.8), _u(rng, 0.4, 0.46), _u(rng, 0.42, 0.55)
+        w, d, h = draw(rng, 1.2, 1.8), draw(rng, 0.4, 0.46), draw(rng, 0.42, 0.55)
         return _fronted_box("cabinet", variant, rng, w, d, h, body, 2 if w < 1.5 else 3, 0.05)
     if variant == "dresser":
-        w, d, h = _u(rng, 0.9, 1.3), _u(rng, 0.45, 0.52), _u(rng, 0.8, 0.95)
+        w, d, h = draw(rng, 0.9, 1.3), draw(rng, 0.45, 0.52), draw(rng, 0.8, 0.95)
         return _fronted_box("cabinet", variant, rng, w, d, h, body, 2, 0.06)
     if variant == "bathroom":
-        w, d, h = _u(rng, 0.5, 0.8), _u(rng, 0.35, 0.45), _u(rng, 0.8, 0.9)
-        return _fronted_box("cabinet", variant, rng, w, d, h, _c(rng, PAINTS), 2, 0.08)
-    w, d, h = _u(rng, 0.7, 1.2), _u(rng, 0.4, 0.5), _u(rng, 0.85, 1.1)
+        w, d, h = draw(rng, 0.5, 0.8), draw(rng, 0.35, 0.45), draw(rng, 0.8, 0.9)
+        return _fronted_box("cabinet", variant, rng, w, d, h, tone(rng, PAINTS), 2, 0.08)
+    w, d, h = draw(rng, 0.7, 1.2), draw(rng, 0.4, 0.5), draw(rng, 0.85, 1.1)
     return _fronted_box("cabinet", variant, rng, w, d, h, body, 2, 0.06)
 
 
 def counter(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     w = round(0.6 * int(rng.integers(2, 5)), 2)
-    body = _c(rng, PAINTS + WOODS[:3])
+    body = tone(rng, PAINTS + WOODS[:3])
     model = _fronted_box(
-        "counter", variant, rng, w, 0.62, 0.91, body, int(w / 0.6), 0.1, top=_c(rng, STONE)
+        "counter", variant, rng, w, 0.62, 0.91, body, int(w / 0.6), 0.1, top=tone(rng, STONE)
     )
     if rng.random() < 0.7:  # wall cupboards above the worktop
         hw, hd = w / 2, 0.31
-        z0, z1 = _u(rng, 1.45, 1.55), _u(rng, 2.05, 2.2)
+        z0, z1 = draw(rng, 1.45, 1.55), draw(rng, 2.05, 2.2)
         model.parts += [
             box("upper", -hw, -hd, z0, hw, -hd + 0.33, z1, body),
             box(
@@ -580,33 +404,33 @@ def counter(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 hw - 0.01,
                 -hd + 0.35,
                 z1 - 0.01,
-                _shade(body, 1.08),
+                shade(body, 1.08),
             ),
         ]
     return model
 
 
 def sink(rng: np.random.Generator, variant: str = "kitchen") -> FurnitureModel:
-    metal = _c(rng, METALS[:2])
+    metal = tone(rng, METALS[:2])
     if variant == "kitchen":
         model = _fronted_box(
-            "sink", variant, rng, 0.8, 0.62, 0.91, _c(rng, PAINTS), 2, 0.1, top=_c(rng, STONE)
+            "sink", variant, rng, 0.8, 0.62, 0.91, tone(rng, PAINTS), 2, 0.1, top=tone(rng, STONE)
         )
         model.parts += [
-            box("basin", -0.28, -0.2, 0.84, 0.28, 0.2, 0.912, _shade(metal, 0.8)),
+            box("basin", -0.28, -0.2, 0.84, 0.28, 0.2, 0.912, shade(metal, 0.8)),
             cyl("faucet", 0.0, -0.26, 1.0, 0.015, 0.09, metal),
             cyl("spout", 0.0, -0.19, 1.08, 0.012, 0.07, metal, axis="y"),
         ]
         return model
-    white = _c(rng, [CERAMIC], 0.02)
-    w = _u(rng, 0.5, 0.65)
+    white = tone(rng, [CERAMIC], 0.02)
+    w = draw(rng, 0.5, 0.65)
     return FurnitureModel(
         "sink",
         variant,
         [
             cyl("pedestal", 0, -0.05, 0.4, 0.08, 0.4, white),
             box("basin", -w / 2, -0.22, 0.78, w / 2, 0.22, 0.88, white),
-            box("bowl", -w / 2 + 0.06, -0.12, 0.84, w / 2 - 0.06, 0.16, 0.882, _shade(white, 0.85)),
+            box("bowl", -w / 2 + 0.06, -0.12, 0.84, w / 2 - 0.06, 0.16, 0.882, shade(white, 0.85)),
             cyl("faucet", 0.0, -0.18, 0.94, 0.014, 0.06, metal),
             box(
                 "mirror",
@@ -624,16 +448,16 @@ def sink(rng: np.random.Generator, variant: str = "kitchen") -> FurnitureModel:
 
 
 def bathtub(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 1.5, 1.75), _u(rng, 0.7, 0.8), _u(rng, 0.5, 0.58)
+    w, d, h = draw(rng, 1.5, 1.75), draw(rng, 0.7, 0.8), draw(rng, 0.5, 0.58)
     hw, hd = w / 2, d / 2
-    white = _c(rng, [CERAMIC], 0.02)
-    metal = _c(rng, METALS[:2])
+    white = tone(rng, [CERAMIC], 0.02)
+    metal = tone(rng, METALS[:2])
     return FurnitureModel(
         "bathtub",
         variant,
         [
             box("shell", -hw, -hd, 0.0, hw, hd, h - 0.04, white),
-            box("rim", -hw, -hd, h - 0.04, hw, hd, h, _shade(white, 1.02)),
+            box("rim", -hw, -hd, h - 0.04, hw, hd, h, shade(white, 1.02)),
             box(
                 "water",
                 -hw + 0.08,
@@ -651,15 +475,15 @@ def bathtub(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 
 def shower(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    s = _u(rng, 0.85, 1.0)
+    s = draw(rng, 0.85, 1.0)
     hs = s / 2
-    metal = _c(rng, METALS[:2])
+    metal = tone(rng, METALS[:2])
     glass = (0.75, 0.88, 0.92, 0.35)
     return FurnitureModel(
         "shower",
         variant,
         [
-            box("tray", -hs, -hs, 0.0, hs, hs, 0.07, _c(rng, [CERAMIC], 0.02)),
+            box("tray", -hs, -hs, 0.0, hs, hs, 0.07, tone(rng, [CERAMIC], 0.02)),
             box("glass0", -hs, hs - 0.02, 0.07, hs, hs, 2.0, glass),
             box("glass1", hs - 0.02, -hs, 0.07, hs, hs - 0.02, 2.0, glass),
             cyl("pipe", -hs + 0.05, -hs + 0.05, 1.05, 0.015, 0.95, metal),
@@ -669,11 +493,11 @@ def shower(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 
 def refrigerator(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 0.6, 0.85), _u(rng, 0.62, 0.7), _u(rng, 1.7, 1.95)
+    w, d, h = draw(rng, 0.6, 0.85), draw(rng, 0.62, 0.7), draw(rng, 1.7, 1.95)
     hw, hd = w / 2, d / 2
-    body = _c(rng, [(0.93, 0.93, 0.93), (0.72, 0.73, 0.75), (0.15, 0.15, 0.17)], 0.02)
-    split = round(h * _u(rng, 0.6, 0.68), 3)
-    handle = _c(rng, METALS)
+    body = tone(rng, [(0.93, 0.93, 0.93), (0.72, 0.73, 0.75), (0.15, 0.15, 0.17)], 0.02)
+    split = round(h * draw(rng, 0.6, 0.68), 3)
+    handle = tone(rng, METALS)
     return FurnitureModel(
         "refrigerator",
         variant,
@@ -687,7 +511,7 @@ def refrigerator(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 hw - 0.005,
                 hd,
                 split - 0.01,
-                _shade(body, 1.04),
+                shade(body, 1.04),
             ),
             box(
                 "door1",
@@ -697,7 +521,7 @@ def refrigerator(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 hw - 0.005,
                 hd,
                 h - 0.01,
-                _shade(body, 1.04),
+                shade(body, 1.04),
             ),
             box("handle0", hw - 0.07, hd, split - 0.5, hw - 0.05, hd + 0.04, split - 0.1, handle),
             box("handle1", hw - 0.07, hd, split + 0.05, hw - 0.05, hd + 0.04, split + 0.3, handle),
@@ -708,13 +532,13 @@ def refrigerator(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 def stove(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     w = float(rng.choice([0.6, 0.75, 0.9]))
     hw, hd = w / 2, 0.31
-    body = _c(rng, [(0.92, 0.92, 0.9), (0.7, 0.71, 0.73), (0.2, 0.2, 0.22)], 0.02)
+    body = tone(rng, [(0.92, 0.92, 0.9), (0.7, 0.71, 0.73), (0.2, 0.2, 0.22)], 0.02)
     black = (0.06, 0.06, 0.07, 1.0)
     parts = [
         box("body", -hw, -hd, 0.0, hw, hd, 0.88, body),
         box("hob", -hw, -hd, 0.88, hw, hd, 0.9, black),
         box("window", -hw + 0.08, hd, 0.2, hw - 0.08, hd + 0.01, 0.6, (0.12, 0.12, 0.14, 1.0)),
-        box("knobs", -hw + 0.05, hd, 0.75, hw - 0.05, hd + 0.025, 0.82, _shade(body, 0.8)),
+        box("knobs", -hw + 0.05, hd, 0.75, hw - 0.05, hd + 0.025, 0.82, shade(body, 0.8)),
     ]
     for k, (sx, sy) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
         parts.append(
@@ -729,7 +553,7 @@ def stove(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
             )
         )
     if rng.random() < 0.6:  # extractor hood and its chimney
-        metal = _c(rng, METALS[:2])
+        metal = tone(rng, METALS[:2])
         parts += [
             box("hood", -hw, -hd, 1.5, hw, -hd + 0.45, 1.62, metal),
             box("chimney", -0.13, -hd, 1.62, 0.13, -hd + 0.25, 2.5, metal),
@@ -738,15 +562,15 @@ def stove(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 
 def wardrobe(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 0.9, 1.6), _u(rng, 0.55, 0.62), _u(rng, 1.9, 2.15)
-    return _fronted_box("wardrobe", variant, rng, w, d, h, _c(rng, WOODS + PAINTS), 2, 0.06)
+    w, d, h = draw(rng, 0.9, 1.6), draw(rng, 0.55, 0.62), draw(rng, 1.9, 2.15)
+    return _fronted_box("wardrobe", variant, rng, w, d, h, tone(rng, WOODS + PAINTS), 2, 0.06)
 
 
 def desk(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 1.1, 1.5), _u(rng, 0.6, 0.72), _u(rng, 0.73, 0.76)
+    w, d, h = draw(rng, 1.1, 1.5), draw(rng, 0.6, 0.72), draw(rng, 0.73, 0.76)
     hw, hd = w / 2, d / 2
-    wood = _c(rng, WOODS + PAINTS[:2])
-    side = _shade(wood, 0.85)
+    wood = tone(rng, WOODS + PAINTS[:2])
+    side = shade(wood, 0.85)
     return FurnitureModel(
         "desk",
         variant,
@@ -762,7 +586,7 @@ def desk(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 hw - 0.02,
                 hd - 0.01,
                 h - 0.05,
-                _shade(wood, 1.1),
+                shade(wood, 1.1),
             ),
             box("modesty", -hw + 0.03, -hd, 0.35, hw - 0.42, -hd + 0.02, h - 0.03, side),
         ],
@@ -770,11 +594,11 @@ def desk(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
 
 
 def shelf(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 0.7, 1.2), _u(rng, 0.3, 0.38), _u(rng, 1.2, 2.0)
+    w, d, h = draw(rng, 0.7, 1.2), draw(rng, 0.3, 0.38), draw(rng, 1.2, 2.0)
     hw, hd = w / 2, d / 2
-    wood = _c(rng, WOODS + PAINTS[:3])
+    wood = tone(rng, WOODS + PAINTS[:3])
     parts = [
-        box("back", -hw, -hd, 0.0, hw, -hd + 0.02, h, _shade(wood, 0.8)),
+        box("back", -hw, -hd, 0.0, hw, -hd + 0.02, h, shade(wood, 0.8)),
         box("side0", -hw, -hd, 0.0, -hw + 0.025, hd, h, wood),
         box("side1", hw - 0.025, -hd, 0.0, hw, hd, h, wood),
     ]
@@ -784,8 +608,8 @@ def shelf(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
         z = min(k * gap, h - 0.025)
         parts.append(box(f"board{k}", -hw + 0.025, -hd + 0.02, z, hw - 0.025, hd, z + 0.025, wood))
         if k < n and rng.random() < 0.8:
-            fill = _u(rng, 0.4, 0.9) * (w - 0.06)
-            x0 = -hw + 0.03 + _u(rng, 0.0, w - 0.06 - fill)
+            fill = draw(rng, 0.4, 0.9) * (w - 0.06)
+            x0 = -hw + 0.03 + draw(rng, 0.0, w - 0.06 - fill)
             parts.append(
                 box(
                     f"books{k}",
@@ -794,17 +618,17 @@ def shelf(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                     z + 0.025,
                     x0 + fill,
                     hd - 0.04,
-                    z + 0.025 + min(gap - 0.05, _u(rng, 0.18, 0.3)),
-                    _c(rng, FABRICS + RUGS, 0.08),
+                    z + 0.025 + min(gap - 0.05, draw(rng, 0.18, 0.3)),
+                    tone(rng, FABRICS + RUGS, 0.08),
                 )
             )
     return FurnitureModel("shelf", variant, parts)
 
 
 def nightstand(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    w, d, h = _u(rng, 0.4, 0.55), _u(rng, 0.35, 0.45), _u(rng, 0.5, 0.62)
+    w, d, h = draw(rng, 0.4, 0.55), draw(rng, 0.35, 0.45), draw(rng, 0.5, 0.62)
     hw, hd = w / 2, d / 2
-    wood = _c(rng, WOODS + PAINTS)
+    wood = tone(rng, WOODS + PAINTS)
     return FurnitureModel(
         "nightstand",
         variant,
@@ -818,22 +642,22 @@ def nightstand(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 hw - 0.02,
                 hd,
                 h - 0.03,
-                _shade(wood, 1.1),
+                shade(wood, 1.1),
             ),
-            box("handle", -0.05, hd, h - 0.12, 0.05, hd + 0.015, h - 0.1, _c(rng, METALS)),
-            *_legs("leg", hw, hd - 0.02, 0.04, 0.02, _shade(wood, 0.7)),
+            box("handle", -0.05, hd, h - 0.12, 0.05, hd + 0.015, h - 0.1, tone(rng, METALS)),
+            *legs("leg", hw, hd - 0.02, 0.04, 0.02, shade(wood, 0.7)),
         ],
     )
 
 
 def lamp(rng: np.random.Generator, variant: str = "floor") -> FurnitureModel:
-    metal = _c(rng, METALS + [(0.7, 0.55, 0.3)])
-    shade_col = _c(rng, [(0.98, 0.95, 0.85), (0.95, 0.9, 0.8), (0.9, 0.92, 0.95)], 0.02)
+    metal = tone(rng, METALS + [(0.7, 0.55, 0.3)])
+    shade_col = tone(rng, [(0.98, 0.95, 0.85), (0.95, 0.9, 0.8), (0.9, 0.92, 0.95)], 0.02)
     if variant == "table":
-        h, r = _u(rng, 0.35, 0.5), _u(rng, 0.1, 0.15)
+        h, r = draw(rng, 0.35, 0.5), draw(rng, 0.1, 0.15)
         base_r = 0.07
     else:
-        h, r = _u(rng, 1.4, 1.7), _u(rng, 0.17, 0.24)
+        h, r = draw(rng, 1.4, 1.7), draw(rng, 0.17, 0.24)
         base_r = 0.14
     return FurnitureModel(
         "lamp",
@@ -857,10 +681,10 @@ def lamp(rng: np.random.Generator, variant: str = "floor") -> FurnitureModel:
 
 def rug(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
     if variant == "mat":  # bath mat
-        w, d = _u(rng, 0.5, 0.8), _u(rng, 0.4, 0.55)
+        w, d = draw(rng, 0.5, 0.8), draw(rng, 0.4, 0.55)
     else:
-        w, d = _u(rng, 1.4, 2.4), _u(rng, 1.0, 1.7)
-    col = _c(rng, RUGS)
+        w, d = draw(rng, 1.4, 2.4), draw(rng, 1.0, 1.7)
+    col = tone(rng, RUGS)
     parts = [box("base", -w / 2, -d / 2, 0.0, w / 2, d / 2, 0.004, col)]
     if variant != "mat" and rng.random() < 0.6:
         parts.append(
@@ -872,13 +696,13 @@ def rug(rng: np.random.Generator, variant: str = "") -> FurnitureModel:
                 w / 2 - 0.15,
                 d / 2 - 0.15,
                 0.006,
-                _shade(col, 1.3),
+                shade(col, 1.3),
             )
         )
     return FurnitureModel("rug", variant, parts, collide=False)
 
 
-BUILDERS: dict[str, Callable[..., FurnitureModel]] = {
+V1_BUILDERS: dict[str, Builder] = {
     "chair": chair,
     "sofa": sofa,
     "bed": bed,
@@ -900,22 +724,3 @@ BUILDERS: dict[str, Callable[..., FurnitureModel]] = {
     "lamp": lamp,
     "rug": rug,
 }
-
-
-def _register_v2() -> None:
-    """Generator v2's extra categories (look-alikes and clutter) join the one table."""
-    from objnav_mj.scenes.furniture_v2 import V2_BUILDERS
-
-    BUILDERS.update(V2_BUILDERS)
-
-
-_register_v2()
-
-
-def build(category: str, rng: np.random.Generator, variant: str = "") -> FurnitureModel:
-    """A new random instance of a category (and variant, '' for the default)."""
-    try:
-        fn = BUILDERS[category]
-    except KeyError as exc:
-        raise ValueError(f"unknown furniture category {category!r}") from exc
-    return fn(rng, variant) if variant else fn(rng)

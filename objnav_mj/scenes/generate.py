@@ -15,8 +15,8 @@ import numpy as np
 from objnav_mj.errors import ObjnavError
 from objnav_mj.mj import mujoco
 from objnav_mj.scenes.metadata import Room, SceneMetadata, save_metadata
-from objnav_mj.scenes.mjcf import ObjectInstance, build_spec
-from objnav_mj.scenes.placement import furnish_room
+from objnav_mj.scenes.mjcf import build_spec
+from objnav_mj.scenes.placement import ObjectInstance, furnish_room
 from objnav_mj.scenes.plan_model import FloorPlan
 from objnav_mj.scenes.plan_v1 import generate_floor_plan
 from objnav_mj.scenes.priors import default_priors

@@ -19,9 +19,8 @@ from objnav_mj.scenes.metadata import (
     Stairs,
     Storey,
 )
-from objnav_mj.scenes.mjcf import ObjectInstance
 from objnav_mj.scenes.mjcf_v2 import build_spec_v2
-from objnav_mj.scenes.placement import RoomGrid, furnish_room
+from objnav_mj.scenes.placement import ObjectInstance, RoomGrid, furnish_room
 from objnav_mj.scenes.plan_model import FloorPlan, PlanDoor, PlanRoom, Rect, shared_edge
 from objnav_mj.scenes.plan_v2 import generate_plan_v2, two_storey_seed
 from objnav_mj.scenes.priors import priors_v2

@@ -16,17 +16,17 @@ import numpy as np
 
 from objnav_mj.constants import STOREY_HEIGHT
 from objnav_mj.mj import mujoco
-from objnav_mj.scenes.mjcf import (
+from objnav_mj.scenes.mjcf_parts import (
     CEILING_HEIGHT,
     FLOOR_THICKNESS,
     MAX_LIGHTS,
-    ObjectInstance,
-    _add_surface_material,
-    _box_geom,
-    _r,
     add_object_body,
+    add_surface_material,
+    box_geom,
     new_spec,
+    rnd,
 )
+from objnav_mj.scenes.placement import ObjectInstance
 from objnav_mj.scenes.plan_model import FloorPlan, Rect
 from objnav_mj.scenes.stairs import StairBox, stair_boxes, stairwell
 from objnav_mj.scenes.styles import room_style
@@ -59,12 +59,12 @@ def _stair_geom(world: mujoco.MjsBody, box: StairBox, material: str) -> None:
     if box.pitch:
         axis = (1.0, 0.0, 0.0) if box.lateral_axis == "x" else (0.0, 1.0, 0.0)
         h = box.pitch / 2
-        kwargs["quat"] = _r([math.cos(h), axis[0] * math.sin(h), axis[1] * math.sin(h), 0.0], 6)
+        kwargs["quat"] = rnd([math.cos(h), axis[0] * math.sin(h), axis[1] * math.sin(h), 0.0], 6)
     world.add_geom(
         name=box.name,
         type=mujoco.mjtGeom.mjGEOM_BOX,
-        pos=_r(box.center),
-        size=_r(box.half),
+        pos=rnd(box.center),
+        size=rnd(box.half),
         material=material,
         contype=1,
         conaffinity=1,
@@ -87,8 +87,8 @@ def build_spec_v2(
         k = room.storey
         base = k * STOREY_HEIGHT
         floor_style, wall_style = room_style(room.type, rng)
-        _add_surface_material(spec, f"mat_floor_r{room.id}", floor_style, [1, 1, 1, 1], 0.15)
-        _add_surface_material(spec, f"mat_wall_r{room.id}", wall_style, [1, 1, 1, 1], 0.05, 0.12)
+        add_surface_material(spec, f"mat_floor_r{room.id}", floor_style, [1, 1, 1, 1], 0.15)
+        add_surface_material(spec, f"mat_wall_r{room.id}", wall_style, [1, 1, 1, 1], 0.05, 0.12)
         thick = FLOOR_THICKNESS if k == 0 else SLAB_TOP
         for j, rect in enumerate(room.rects):
             tag = "" if j == 0 else f"x{j}"
@@ -96,7 +96,7 @@ def build_spec_v2(
             ceil_pieces = minus(rect, holes[k]) if k in holes else [rect]
             for i, piece in enumerate(floor_pieces):
                 suffix = "" if len(floor_pieces) == 1 else f"_{i}"
-                _box_geom(
+                box_geom(
                     world,
                     f"floor_s{k}_r{room.id}{tag}{suffix}",
                     piece,
@@ -106,7 +106,7 @@ def build_spec_v2(
                 )
             for i, piece in enumerate(ceil_pieces):
                 suffix = "" if len(ceil_pieces) == 1 else f"_{i}"
-                _box_geom(
+                box_geom(
                     world,
                     f"ceiling_s{k}_r{room.id}{tag}{suffix}",
                     piece,
@@ -125,7 +125,7 @@ def build_spec_v2(
             world.add_geom(
                 name=f"ceiling_s{k}_r{room.id}_lamp",
                 type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                pos=_r([cx, cy, base + CEILING_HEIGHT - 0.02]),
+                pos=rnd([cx, cy, base + CEILING_HEIGHT - 0.02]),
                 size=[radius, 0.02, 0.0],
                 material="mat_ceiling_lamp",
                 contype=1,
@@ -133,16 +133,16 @@ def build_spec_v2(
                 group=0,
             )
     for wb in wall_boxes_v2(plan, CEILING_HEIGHT, STOREY_HEIGHT):
-        _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, f"mat_wall_r{wb.room_id}")
+        box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, f"mat_wall_r{wb.room_id}")
     spec.add_material(name="mat_window", rgba=[0.62, 0.8, 0.95, 1.0], emission=0.75, specular=0.5)
     spec.add_material(name="mat_window_frame", rgba=[0.95, 0.95, 0.93, 1.0], emission=0.2)
     for wb in windows(plan, rng, STOREY_HEIGHT):
         mat = "mat_window_frame" if wb.name.endswith("frame") else "mat_window"
-        _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, mat)
+        box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, mat)
     spec.add_material(name="mat_exterior", rgba=[0.7, 0.68, 0.64, 1.0], specular=0.0)
     top = (plan.n_storeys - 1) * STOREY_HEIGHT + CEILING_HEIGHT + 0.05
     for wb in exterior_walls(plan, top):
-        _box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, "mat_exterior")
+        box_geom(world, wb.name, wb.rect, wb.z0, wb.z1, "mat_exterior")
     _add_door_leaves(spec, world, plan, rng)
     _add_stairs(spec, world, plan, rng)
     per_storey = MAX_LIGHTS // plan.n_storeys
@@ -155,7 +155,7 @@ def build_spec_v2(
             world.add_light(
                 name=f"light_r{room.id}",
                 type=mujoco.mjtLightType.mjLIGHT_POINT,
-                pos=_r([cx, cy, k * STOREY_HEIGHT + CEILING_HEIGHT - 0.2]),
+                pos=rnd([cx, cy, k * STOREY_HEIGHT + CEILING_HEIGHT - 0.2]),
                 castshadow=False,
                 diffuse=[level, level, round(level * 0.95, 3)],
                 specular=[0.05, 0.05, 0.05],
@@ -186,10 +186,10 @@ def _add_door_leaves(
         world.add_geom(
             name=f"door_{door.id}_leaf",
             type=mujoco.mjtGeom.mjGEOM_BOX,
-            pos=_r([cx, cy, base + 0.01 + DOOR_LEAF_HEIGHT / 2]),
-            quat=_r([math.cos(h), 0.0, 0.0, math.sin(h)], 6),
-            size=_r([leaf.width / 2, DOOR_LEAF_HALF_T, DOOR_LEAF_HEIGHT / 2]),
-            rgba=_r([*col, 1.0], 3),
+            pos=rnd([cx, cy, base + 0.01 + DOOR_LEAF_HEIGHT / 2]),
+            quat=rnd([math.cos(h), 0.0, 0.0, math.sin(h)], 6),
+            size=rnd([leaf.width / 2, DOOR_LEAF_HALF_T, DOOR_LEAF_HEIGHT / 2]),
+            rgba=rnd([*col, 1.0], 3),
             contype=1,
             conaffinity=1,
             group=0,

@@ -9,14 +9,15 @@ multiples of 90 degrees so footprints stay axis-aligned rectangles.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import ndimage
 
 from objnav_mj.constants import AGENT_RADIUS
-from objnav_mj.scenes.furniture import FurnitureModel, build
+from objnav_mj.scenes.catalogue import BUILDERS, build
+from objnav_mj.scenes.furniture_parts import Builder, FurnitureModel
 from objnav_mj.scenes.plan_model import WALL_HALF, FloorPlan, PlanRoom, Rect
 from objnav_mj.scenes.priors import PriorEntry, RoomPrior
 
@@ -63,6 +64,14 @@ class Placed:
     def z_range(self) -> tuple[float, float]:
         lo, hi = self.model.aabb()
         return self.z + lo[2], self.z + hi[2]
+
+
+@dataclass
+class ObjectInstance:
+    """A placed object with its scene-wide instance id."""
+
+    instance_id: int
+    placed: Placed
 
 
 def rotate_rect(x0: float, y0: float, x1: float, y1: float, quarter: int) -> Rect:
@@ -215,9 +224,12 @@ class RoomFurnisher:
         grid: RoomGrid | None = None,
         no_decor_sides: Sequence[str] = (),
         strict: bool = False,
+        catalogue: Mapping[str, Builder] = BUILDERS,
     ) -> None:
-        """`strict` (generator v2) also requires things standing on others to be reachable."""
+        """`strict` (generator v2) also requires things standing on others to be reachable;
+        models come from `catalogue` (the generator recipe's)."""
         self.room = room
+        self.catalogue = catalogue
         self.strict = strict
         self.rng = rng
         self.grid = grid or RoomGrid(room, plan)
@@ -433,7 +445,7 @@ class RoomFurnisher:
                     return
             for _try in range(entry.tries):
                 anchor = anchors[int(rng.integers(len(anchors)))] if anchors else None
-                model = build(entry.category, rng, entry.variant)
+                model = build(entry.category, rng, entry.variant, self.catalogue)
                 mode = entry.place
                 if entry.fallback is not None and _try >= entry.tries // 2:
                     mode = entry.fallback
@@ -469,9 +481,10 @@ def furnish_room(
     grid: RoomGrid | None = None,
     no_decor_sides: Sequence[str] = (),
     strict: bool = False,
+    catalogue: Mapping[str, Builder] = BUILDERS,
 ) -> list[Placed]:
     """All objects of one room, placed in the order of the room type's prior."""
-    furnisher = RoomFurnisher(room, plan, rng, grid, no_decor_sides, strict)
+    furnisher = RoomFurnisher(room, plan, rng, grid, no_decor_sides, strict, catalogue)
     for entry in prior.objects if prior else []:
         furnisher.place_entry(entry)
     return furnisher.placed

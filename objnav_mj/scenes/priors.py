@@ -10,7 +10,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from objnav_mj.errors import format_validation_error, short_repr
-from objnav_mj.scenes.furniture import BUILDERS
+from objnav_mj.scenes.catalogue import BUILDERS
 from objnav_mj.scenes.metadata import SceneFileError
 
 PRIORS_PATH = Path(__file__).resolve().parent / "data" / "priors.yaml"

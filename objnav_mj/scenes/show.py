@@ -391,7 +391,7 @@ class EgoRenderer:
     ) -> dict[str, int]:
         """Category -> pixel count in the segmentation render of this view (geom-name tags)."""
         from objnav_mj.mj import mujoco
-        from objnav_mj.scenes.furniture import BUILDERS
+        from objnav_mj.scenes.catalogue import BUILDERS
         from objnav_mj.scenes.metadata import parse_object_geom_name
 
         self.camera.elevation = 0.0

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from objnav_mj.scenes.metadata import Door, SceneObject
-from objnav_mj.scenes.mjcf import ObjectInstance
+from objnav_mj.scenes.placement import ObjectInstance
 from objnav_mj.scenes.plan_model import PlanDoor
 
 

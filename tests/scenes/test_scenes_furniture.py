@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from objnav_mj.constants import TARGET_CATEGORIES
-from objnav_mj.scenes.furniture import BUILDERS, build
+from objnav_mj.scenes.catalogue import BUILDERS, build
 
 VARIANTS = [
     ("chair", "dining"),

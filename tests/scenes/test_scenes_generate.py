@@ -12,7 +12,7 @@ import pytest
 
 from objnav_mj.constants import TARGET_CATEGORIES
 from objnav_mj.scenes import generate as gen
-from objnav_mj.scenes.furniture import BUILDERS
+from objnav_mj.scenes.catalogue import BUILDERS
 from objnav_mj.scenes.metadata import load_metadata, parse_object_geom_name
 from objnav_mj.scenes.version import GENERATOR_VERSION
 
