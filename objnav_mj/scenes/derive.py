@@ -28,6 +28,7 @@ from objnav_mj.scenes.metadata import (
     load_metadata,
     metadata_path_for,
 )
+from objnav_mj.scenes.scene_model import load_model
 
 UNKNOWN_ROOM = "unknown"
 """Room type of a derived room (the MJCF does not say what a room is)."""
@@ -135,8 +136,6 @@ def scene_metadata(xml_path: Path, model: mujoco.MjModel | None = None) -> Scene
     if sidecar.is_file():
         return load_metadata(sidecar)
     if model is None:
-        from objnav_mj.scenes.validate import load_model
-
         model = load_model(xml_path)
     try:
         return derive_metadata(model)

@@ -6,6 +6,7 @@ on wall centre lines; each room gets its own inner wall skin so walls take the r
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -13,6 +14,15 @@ import numpy as np
 from objnav_mj.errors import ObjnavError
 
 WALL_HALF = 0.06  # each room's inner wall skin is this thick, so shared walls are 0.12 m
+
+RoomSpans = Mapping[str, tuple[float, float]]
+"""Room type -> (low, high) metres a room of that type spans along its band: a generator
+recipe's data, read by its floor-plan stage."""
+
+
+def draw_cm(rng: np.random.Generator, lo: float, hi: float) -> float:
+    """A uniform draw in [lo, hi) rounded to centimetres (plan sizes stay short in the files)."""
+    return round(float(rng.uniform(lo, hi)), 2)
 
 
 class FloorPlanError(ObjnavError, ValueError):

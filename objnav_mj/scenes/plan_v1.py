@@ -10,23 +10,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from objnav_mj.scenes.openings import DOOR_MAX_WIDTH, plain_doorway
 from objnav_mj.scenes.plan_model import (
     FloorPlan,
     FloorPlanError,
     PlanDoor,
     PlanRoom,
     Rect,
-    shared_edge,
+    RoomSpans,
 )
-from objnav_mj.scenes.plan_rules import DOOR_MIN_WIDTH, check_floor_plan, ensuite_ids
+from objnav_mj.scenes.plan_rules import check_floor_plan, ensuite_ids
 
-DOOR_MAX_WIDTH = 1.1
-DOOR_END_MARGIN = 0.25  # doorway edge to the nearest room corner
 OPEN_PLAN_WIDTH = 2.6  # widest opening between living, dining room and kitchen
 DEEP_LIVING_P = 0.35  # share of corridor houses whose living room takes the corridor's end
 PUBLIC_TYPES = ("living_room", "dining_room", "kitchen")
-# nominal extent along the band (metres) per room type: (low, high)
-ROOM_WIDTH = {
+ROOM_WIDTH: RoomSpans = {
     "living_room": (4.2, 6.0),
     "kitchen": (2.8, 3.8),
     "dining_room": (3.0, 4.0),
@@ -34,11 +32,14 @@ ROOM_WIDTH = {
     "bathroom": (2.0, 2.8),
     "office": (2.6, 3.4),
 }
+"""Generator v1's room spans: nominal extent along the band (metres) per room type."""
 
 
-def _band_widths(types: list[str], total: float | None, rng: np.random.Generator) -> list[float]:
+def _band_widths(
+    types: list[str], total: float | None, rng: np.random.Generator, spans: RoomSpans
+) -> list[float]:
     """Sample each room's extent along the band, stretching big rooms to reach `total`."""
-    widths = [float(rng.uniform(*ROOM_WIDTH[t])) for t in types]
+    widths = [float(rng.uniform(*spans[t])) for t in types]
     if total is not None:
         extra = total - sum(widths)
         stretchable = [i for i, t in enumerate(types) if t != "bathroom"] or list(range(len(types)))
@@ -46,38 +47,6 @@ def _band_widths(types: list[str], total: float | None, rng: np.random.Generator
         for i in stretchable:
             widths[i] += share
     return [round(w, 2) for w in widths]
-
-
-def _add_door(
-    plan: FloorPlan,
-    a: int,
-    b: int,
-    rng: np.random.Generator,
-    required: bool = True,
-    max_width: float = DOOR_MAX_WIDTH,
-) -> bool:
-    """Cut a doorway on the wall rooms a and b share; False when the wall is too short."""
-    edge = shared_edge(plan.room(a).rect, plan.room(b).rect)
-    if edge is None:
-        if required:
-            raise FloorPlanError(f"rooms {a} and {b} share no wall")
-        return False
-    orient, c, lo, hi = edge
-    room_max = hi - lo - 2 * DOOR_END_MARGIN
-    if room_max < DOOR_MIN_WIDTH:
-        if required:
-            raise FloorPlanError(f"wall between rooms {a} and {b} is only {hi - lo:.2f} m")
-        return False
-    width = round(float(rng.uniform(DOOR_MIN_WIDTH, min(max_width, room_max))), 2)
-    start = round(float(rng.uniform(lo + DOOR_END_MARGIN, hi - DOOR_END_MARGIN - width)), 2)
-    start = max(start, lo + DOOR_END_MARGIN)
-    end = round(start + width, 2)
-    if orient == "v":
-        p0, p1 = (c, start), (c, end)
-    else:
-        p0, p1 = (start, c), (end, c)
-    plan.doors.append(PlanDoor(len(plan.doors), a, b, p0, p1))
-    return True
 
 
 def _room_types(n_rooms: int, rng: np.random.Generator) -> tuple[list[str], list[str]]:
@@ -107,13 +76,13 @@ def _room_types(n_rooms: int, rng: np.random.Generator) -> tuple[list[str], list
     return public, private
 
 
-def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
+def _plan_with_corridor(n_rooms: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlan:
     public, private = _room_types(n_rooms, rng)
-    w_pub = _band_widths(public, None, rng)
-    w_priv = _band_widths(private, None, rng)
+    w_pub = _band_widths(public, None, rng, spans)
+    w_priv = _band_widths(private, None, rng, spans)
     total = round(max(sum(w_pub), sum(w_priv)), 2)
-    w_pub = _band_widths(public, total, rng) if sum(w_pub) < total - 1e-6 else w_pub
-    w_priv = _band_widths(private, total, rng) if sum(w_priv) < total - 1e-6 else w_priv
+    w_pub = _band_widths(public, total, rng, spans) if sum(w_pub) < total - 1e-6 else w_pub
+    w_priv = _band_widths(private, total, rng, spans) if sum(w_priv) < total - 1e-6 else w_priv
     # make both bands end exactly at `total` (rounding)
     w_pub[-1] = round(total - sum(w_pub[:-1]), 2)
     w_priv[-1] = round(total - sum(w_priv[:-1]), 2)
@@ -156,23 +125,23 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
     priv_ids = [r.id for r in rooms if r.rect.y1 <= d_priv + 1e-9]
     for a, b in zip(priv_ids, priv_ids[1:], strict=False):
         if {by_type[a], by_type[b]} == {"bedroom", "bathroom"} and rng.random() < 0.35:
-            if _add_door(plan, a, b, rng, required=False) and rng.random() < 0.5:
+            if plain_doorway(plan, a, b, rng, required=False) and rng.random() < 0.5:
                 ensuite_only.add(a if by_type[a] == "bathroom" else b)
     for r in rooms:
         if r.type == "corridor" or r.id in ensuite_only:
             continue
         if r.rect.y1 <= d_priv + 1e-9:  # private band: corridor, else the deep living room
-            if not _add_door(plan, r.id, corridor.id, rng, required=False):
+            if not plain_doorway(plan, r.id, corridor.id, rng, required=False):
                 if r.type == "bathroom" and r.id not in ensuite_ids(plan, r.id):
                     raise FloorPlanError(f"bathroom {r.id} would open onto the living room")
                 if r.type != "bathroom":
-                    _add_door(plan, r.id, living.id, rng)
+                    plain_doorway(plan, r.id, living.id, rng)
         elif r.type in ("bedroom", "office", "living_room"):
-            _add_door(plan, r.id, corridor.id, rng)
+            plain_doorway(plan, r.id, corridor.id, rng)
         elif r.type == "dining_room" and rng.random() < 0.6:
-            _add_door(plan, r.id, corridor.id, rng)
+            plain_doorway(plan, r.id, corridor.id, rng)
         elif r.type == "kitchen" and rng.random() < 0.35:
-            _add_door(plan, r.id, corridor.id, rng)
+            plain_doorway(plan, r.id, corridor.id, rng)
     # public band: living/dining/kitchen neighbours open onto each other
     pub_ids = [r.id for r in rooms if abs(r.rect.y1 - y1) < 1e-9]  # in x order
     for a, b in zip(pub_ids, pub_ids[1:], strict=False):
@@ -180,21 +149,21 @@ def _plan_with_corridor(n_rooms: int, rng: np.random.Generator) -> FloorPlan:
         if {ta, tb} <= set(PUBLIC_TYPES):
             # open-plan living areas: a wide opening rather than a door now and then
             wide = OPEN_PLAN_WIDTH if rng.random() < 0.45 else DOOR_MAX_WIDTH
-            _add_door(plan, a, b, rng, max_width=wide)
+            plain_doorway(plan, a, b, rng, max_width=wide)
     return plan
 
 
-def _plan_grid4(rng: np.random.Generator) -> FloorPlan:
+def _plan_grid4(rng: np.random.Generator, spans: RoomSpans) -> FloorPlan:
     public = ["living_room", "kitchen"]
     private = ["bedroom", "bathroom"]
     if rng.random() < 0.5:
         public.reverse()
         private.reverse()
-    w_pub = _band_widths(public, None, rng)
-    w_priv = _band_widths(private, None, rng)
+    w_pub = _band_widths(public, None, rng, spans)
+    w_priv = _band_widths(private, None, rng, spans)
     total = round(max(sum(w_pub), sum(w_priv)), 2)
-    w_pub = _band_widths(public, total, rng)
-    w_priv = _band_widths(private, total, rng)
+    w_pub = _band_widths(public, total, rng, spans)
+    w_priv = _band_widths(private, total, rng, spans)
     w_pub[-1] = round(total - w_pub[0], 2)
     w_priv[-1] = round(total - w_priv[0], 2)
     d_priv = round(float(rng.uniform(3.2, 4.0)), 2)
@@ -207,9 +176,9 @@ def _plan_grid4(rng: np.random.Generator) -> FloorPlan:
     ]
     plan = FloorPlan(rooms)
     ids = {r.type: r.id for r in rooms}
-    _add_door(plan, ids["living_room"], ids["kitchen"], rng)
-    _add_door(plan, ids["bedroom"], ids["bathroom"], rng)
-    _add_door(plan, ids["living_room"], ids["bedroom"], rng)
+    plain_doorway(plan, ids["living_room"], ids["kitchen"], rng)
+    plain_doorway(plan, ids["bedroom"], ids["bathroom"], rng)
+    plain_doorway(plan, ids["living_room"], ids["bedroom"], rng)
     return plan
 
 
@@ -222,8 +191,11 @@ def _transpose(plan: FloorPlan) -> FloorPlan:
     return FloorPlan(rooms, doors)
 
 
-def generate_floor_plan(rng: np.random.Generator, n_rooms: int | None = None) -> FloorPlan:
-    """A random house of 4 to 10 rooms (a corridor in every house of five rooms or more)."""
+def generate_floor_plan(
+    rng: np.random.Generator, n_rooms: int | None = None, spans: RoomSpans = ROOM_WIDTH
+) -> FloorPlan:
+    """A random house of 4 to 10 rooms (a corridor in every house of five rooms or more), rooms
+    sized from `spans`."""
     if n_rooms is None:
         n_rooms = int(rng.integers(4, 11))
     if not 4 <= n_rooms <= 10:
@@ -231,7 +203,11 @@ def generate_floor_plan(rng: np.random.Generator, n_rooms: int | None = None) ->
     problem: FloorPlanError | None = None
     for _ in range(20):  # a sample that breaks a rule is redrawn from the same stream
         try:
-            plan = _plan_grid4(rng) if n_rooms == 4 else _plan_with_corridor(n_rooms, rng)
+            plan = (
+                _plan_grid4(rng, spans)
+                if n_rooms == 4
+                else _plan_with_corridor(n_rooms, rng, spans)
+            )
             if rng.random() < 0.5:
                 plan = _transpose(plan)
             check_floor_plan(plan)

@@ -20,40 +20,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from objnav_mj.constants import MAX_STEP_UP, STOREY_HEIGHT
+from objnav_mj.scenes.openings import door_between
 from objnav_mj.scenes.plan_model import (
-    WALL_HALF,
     DoorLeaf,
     FloorPlan,
     FloorPlanError,
-    PlanDoor,
     PlanRoom,
     Rect,
+    RoomSpans,
     StairFlight,
-    shared_edge,
+    draw_cm,
 )
 from objnav_mj.scenes.plan_rules import check_plan_v2
+from objnav_mj.scenes.stairs import wall_flight
 
 TWO_STOREY_P = 0.4  # share of two-storey plans when the caller leaves it to chance
 TWO_STOREY_RESIDUES = (1, 3)  # seeds s with s % 5 in these are two-storey houses (40%)
-LANDING_P = 0.5
 OPEN_PLAN_P = 0.65  # open-plan area without walls (else wide openings between its rooms)
 L_SHAPE_P = 0.7  # a band's last room takes the corridor band's end
-MAX_RISER = 0.18
-N_RISERS = math.ceil(STOREY_HEIGHT / MAX_RISER - 1e-9)  # 17 risers of 0.176 m
-TREAD = (0.28, 0.30)
-STAIR_WIDTH = (0.95, 1.1)
-LANDING_DEPTH = (1.0, 1.2)
-STAIR_INSET = WALL_HALF + 0.01  # gap between the stairs and the wall skin behind them
-RAIL_HALF = 0.025  # half thickness of a balustrade panel
-DOOR_WIDTH_V2 = (0.8, 1.0)
-WIDE_OPENING = (1.3, 2.2)
-END_MARGIN = 0.25
-LEAF_ANGLE_DEG = (90.0, 170.0)  # open leaves never reach into the doorway's passage
 HALL_WIDTH = {1: (2.1, 2.6), 2: (2.45, 2.9)}
 
-# extent along the band (metres) per room type
-SPAN = {
+SPAN: RoomSpans = {
     "living_room": (4.6, 6.2),
     "kitchen": (3.0, 4.0),
     "dining_room": (3.2, 4.2),
@@ -61,13 +48,8 @@ SPAN = {
     "bathroom": (2.2, 3.0),
     "office": (2.8, 3.6),
 }
+"""Generator v2's room spans: extent along the band (metres) per room type."""
 PUBLIC = ("living_room", "dining_room", "kitchen")
-
-assert STOREY_HEIGHT / N_RISERS <= MAX_RISER <= MAX_STEP_UP
-
-
-def _u(rng: np.random.Generator, lo: float, hi: float) -> float:
-    return round(float(rng.uniform(lo, hi)), 2)
 
 
 def _public_band(rng: np.random.Generator) -> list[str]:
@@ -106,9 +88,11 @@ def _band_types(two: bool, rng: np.random.Generator) -> dict[tuple[int, str], li
     return bands
 
 
-def _widths(types: list[str], total: float, rng: np.random.Generator) -> list[float]:
+def _widths(
+    types: list[str], total: float, rng: np.random.Generator, spans: RoomSpans
+) -> list[float]:
     """Widths along a band summing to `total`: bathrooms keep their size, others stretch."""
-    widths = [float(rng.uniform(*SPAN[t])) for t in types]
+    widths = [float(rng.uniform(*spans[t])) for t in types]
     stretch = [i for i, t in enumerate(types) if t != "bathroom"] or list(range(len(types)))
     extra = (total - sum(widths)) / len(stretch)
     for i in stretch:
@@ -116,113 +100,6 @@ def _widths(types: list[str], total: float, rng: np.random.Generator) -> list[fl
     out = [round(w, 2) for w in widths]
     out[-1] = round(total - sum(out[:-1]), 2)
     return out
-
-
-def _add_door(
-    plan: FloorPlan,
-    a: int,
-    b: int,
-    rng: np.random.Generator,
-    *,
-    kind: str = "leaf",
-    swing_into: int | None = None,
-    required: bool = True,
-) -> bool:
-    """Cut a doorway between rooms a and b: kind 'leaf' (a door with an open leaf), 'wide'
-    (an opening without leaf) or 'open' (the whole shared wall left out)."""
-    ra, rb = plan.room(a), plan.room(b)
-    edges = [e for x in ra.rects for y in rb.rects if (e := shared_edge(x, y)) is not None]
-    if not edges:
-        if required:
-            raise FloorPlanError(f"rooms {a} and {b} share no wall")
-        return False
-    orient, c, lo, hi = max(edges, key=lambda e: e[3] - e[2])
-    if kind == "open":
-        p0, p1 = ((c, lo), (c, hi)) if orient == "v" else ((lo, c), (hi, c))
-        plan.doors.append(PlanDoor(len(plan.doors), a, b, p0, p1, open_plan=True))
-        return True
-    room_max = hi - lo - 2 * END_MARGIN
-    lo_w, hi_w = WIDE_OPENING if kind == "wide" else DOOR_WIDTH_V2
-    if room_max < DOOR_WIDTH_V2[0]:
-        if required:
-            raise FloorPlanError(f"wall between rooms {a} and {b} is only {hi - lo:.2f} m")
-        return False
-    width = _u(rng, lo_w, max(lo_w, min(hi_w, room_max))) if room_max >= lo_w else room_max
-    width = math.floor(min(width, room_max) * 100 + 1e-6) / 100
-    first = lo + END_MARGIN
-    start = round(float(rng.uniform(first, max(first, hi - END_MARGIN - width))), 2)
-    start = max(start, round(first + 0.005, 2))
-    end = round(start + width, 2)
-    p0, p1 = ((c, start), (c, end)) if orient == "v" else ((start, c), (end, c))
-    door = PlanDoor(len(plan.doors), a, b, p0, p1)
-    if kind == "leaf":
-        into = swing_into if swing_into is not None else b
-        door.leaf = _leaf(plan.room(into), orient, c, (lo, hi), (start, end), width, rng)
-    plan.doors.append(door)
-    return True
-
-
-def _leaf(
-    room: PlanRoom,
-    orient: str,
-    c: float,
-    wall: tuple[float, float],
-    gap: tuple[float, float],
-    width: float,
-    rng: np.random.Generator,
-) -> DoorLeaf:
-    """An open leaf hinged at one jamb, swung into `room` and kept clear of its corner walls."""
-    inside = next(r for r in room.rects if _on_line(r, orient, c))
-    if orient == "v":
-        normal = 1.0 if abs(inside.x0 - c) < 1e-6 else -1.0
-    else:
-        normal = 1.0 if abs(inside.y0 - c) < 1e-6 else -1.0
-    lo_room = inside.y0 if orient == "v" else inside.x0
-    hi_room = inside.y1 if orient == "v" else inside.x1
-    room_lo, room_hi = max(wall[0], lo_room), min(wall[1], hi_room)
-    hinge_lo = bool(rng.random() < 0.5)
-    # space from the hinge to the room's corner wall behind it
-    space = (gap[0] - room_lo) if hinge_lo else (room_hi - gap[1])
-    leaf_w = round(width - 0.04, 3)
-    max_back = max(0.0, space - WALL_HALF - 0.08)
-    angle_hi = LEAF_ANGLE_DEG[1]
-    if max_back < leaf_w:  # the leaf would swing into the corner wall: stop it earlier
-        angle_hi = min(angle_hi, 90.0 + math.degrees(math.asin(max_back / leaf_w)))
-    theta = math.radians(float(rng.uniform(LEAF_ANGLE_DEG[0], angle_hi)))
-    along = 1.0 if hinge_lo else -1.0  # closed leaf points from the hinge across the gap
-    jamb = (gap[0] + 0.02) if hinge_lo else (gap[1] - 0.02)
-    off = c + normal * (WALL_HALF + 0.03)
-    if orient == "v":
-        hinge = (off, jamb)
-        u, n = (0.0, along), (normal, 0.0)
-    else:
-        hinge = (jamb, off)
-        u, n = (along, 0.0), (0.0, normal)
-    dx = u[0] * math.cos(theta) + n[0] * math.sin(theta)
-    dy = u[1] * math.cos(theta) + n[1] * math.sin(theta)
-    return DoorLeaf(room.id, (round(hinge[0], 3), round(hinge[1], 3)), math.atan2(dy, dx), leaf_w)
-
-
-def _on_line(r: Rect, orient: str, c: float) -> bool:
-    if orient == "v":
-        return abs(r.x0 - c) < 1e-6 or abs(r.x1 - c) < 1e-6
-    return abs(r.y0 - c) < 1e-6 or abs(r.y1 - c) < 1e-6
-
-
-def _stairs(hall: Rect, depth: float, rng: np.random.Generator) -> StairFlight:
-    """A straight flight along the hall column's outer wall (x = hall.x0), climbing +y."""
-    width = _u(rng, *STAIR_WIDTH)
-    tread = _u(rng, *TREAD)
-    landing = _u(rng, *LANDING_DEPTH) if rng.random() < LANDING_P else 0.0
-    n_treads = N_RISERS - 1 - (1 if landing else 0)
-    run = round(n_treads * tread + landing, 3)
-    y_lo, y_hi = 1.4, depth - 1.4 - run
-    if y_hi < y_lo:
-        raise FloorPlanError(f"a {run:.2f} m staircase does not fit a {depth:.2f} m hall")
-    y0 = _u(rng, y_lo, y_hi)
-    x0 = hall.x0 + STAIR_INSET
-    rect = Rect(round(x0, 3), y0, round(x0 + width, 3), round(y0 + run, 3))
-    return StairFlight(0, 0, rect, "+y", N_RISERS, tread, landing, "e")
 
 
 @dataclass
@@ -246,6 +123,7 @@ def _storey_rooms(
     w_c: float,
     d_n: float,
     rng: np.random.Generator,
+    spans: RoomSpans,
 ) -> StoreyLayout:
     """Append one storey's rooms to `plan`."""
     total_w = hall_w + band_len
@@ -263,7 +141,7 @@ def _storey_rooms(
     for band, (ya, yb) in (("s", (0.0, y_c0)), ("n", (y_c1, depth))):
         x = hall_w
         cells[band] = []
-        for t, w in zip(bands[band], _widths(bands[band], band_len, rng), strict=True):
+        for t, w in zip(bands[band], _widths(bands[band], band_len, rng, spans), strict=True):
             cells[band].append(add(t, Rect(x, ya, round(x + w, 2), yb)))
             x = round(x + w, 2)
         cells[band][-1].rect = Rect(cells[band][-1].rect.x0, ya, total_w, yb)
@@ -291,20 +169,22 @@ def _storey_doors(plan: FloorPlan, layout: StoreyLayout, rng: np.random.Generato
     hall, corridor, cells = layout.hall, layout.corridor, layout.cells
     open_plan = rng.random() < OPEN_PLAN_P
     if corridor.id != hall.id:
-        _add_door(plan, hall.id, corridor.id, rng, kind="open")
+        door_between(plan, hall.id, corridor.id, rng, kind="open")
     for band in ("s", "n"):
         row = cells[band]
         for a, b in zip(row, row[1:], strict=False):
             if {a.type, b.type} <= set(PUBLIC):
-                _add_door(plan, a.id, b.id, rng, kind="open" if open_plan else "wide")
+                door_between(plan, a.id, b.id, rng, kind="open" if open_plan else "wide")
             elif {a.type, b.type} == {"bedroom", "bathroom"} and rng.random() < 0.35:
-                _add_door(plan, a.id, b.id, rng, swing_into=a.id if a.type == "bedroom" else b.id)
+                door_between(
+                    plan, a.id, b.id, rng, swing_into=a.id if a.type == "bedroom" else b.id
+                )
         for room in row:
             public = room.type in PUBLIC
             if public and room.type != "living_room" and rng.random() < 0.6:
                 continue  # reached through the open-plan area
             kind = "wide" if room.type == "living_room" else "leaf"
-            if not _add_door(
+            if not door_between(
                 plan, room.id, corridor.id, rng, kind=kind, swing_into=room.id, required=False
             ):
                 if room.type == "bathroom" and not any(
@@ -312,9 +192,9 @@ def _storey_doors(plan: FloorPlan, layout: StoreyLayout, rng: np.random.Generato
                 ):
                     raise FloorPlanError(f"bathroom {room.id} has no corridor door")
                 if not plan.doors_of(room.id):
-                    _add_door(plan, room.id, hall.id, rng, swing_into=room.id)
+                    door_between(plan, room.id, hall.id, rng, swing_into=room.id)
         if rng.random() < 0.5 and row[0].type != "bathroom":
-            _add_door(plan, row[0].id, hall.id, rng, swing_into=row[0].id, required=False)
+            door_between(plan, row[0].id, hall.id, rng, swing_into=row[0].id, required=False)
 
 
 def _transform(plan: FloorPlan, width: float, depth: float, mirror_x: bool, swap: bool) -> None:
@@ -365,41 +245,45 @@ def two_storey_seed(seed: int) -> bool:
     return seed % 5 in TWO_STOREY_RESIDUES
 
 
-def _draw(rng: np.random.Generator, two_storey: bool | None) -> FloorPlan:
+def _draw(rng: np.random.Generator, two_storey: bool | None, spans: RoomSpans) -> FloorPlan:
     draw = bool(rng.random() < TWO_STOREY_P)
     two = draw if two_storey is None else two_storey
     bands = _band_types(two, rng)
-    hall_w = _u(rng, *HALL_WIDTH[2 if two else 1])
+    hall_w = draw_cm(rng, *HALL_WIDTH[2 if two else 1])
     # one band length for every band of every storey: the longest band's natural length
-    natural = {k: sum(float(np.mean(SPAN[t])) for t in v) for k, v in bands.items()}
+    natural = {k: sum(float(np.mean(spans[t])) for t in v) for k, v in bands.items()}
     band_len = round(max(natural.values()) * float(rng.uniform(0.95, 1.08)), 2)
     if two:  # two storeys: a smaller footprint (HM3D-like total area)
-        d_s, w_c, d_n = _u(rng, 3.3, 4.0), _u(rng, 1.35, 1.6), _u(rng, 3.9, 4.8)
+        d_s, w_c, d_n = draw_cm(rng, 3.3, 4.0), draw_cm(rng, 1.35, 1.6), draw_cm(rng, 3.9, 4.8)
         band_len = round(band_len * float(rng.uniform(0.86, 0.95)), 2)
     else:
-        d_s, w_c, d_n = _u(rng, 3.5, 4.4), _u(rng, 1.35, 1.7), _u(rng, 4.2, 5.4)
+        d_s, w_c, d_n = draw_cm(rng, 3.5, 4.4), draw_cm(rng, 1.35, 1.7), draw_cm(rng, 4.2, 5.4)
     plan = FloorPlan([], n_storeys=2 if two else 1)
     per_storey = []
     for storey in range(plan.n_storeys):
         band = {"s": bands[(storey, "s")], "n": bands[(storey, "n")]}
-        per_storey.append(_storey_rooms(plan, storey, band, hall_w, band_len, d_s, w_c, d_n, rng))
+        per_storey.append(
+            _storey_rooms(plan, storey, band, hall_w, band_len, d_s, w_c, d_n, rng, spans)
+        )
     for ids in per_storey:
         _storey_doors(plan, ids, rng)
     depth = round(d_s + w_c + d_n, 2)
     width = round(hall_w + band_len, 2)
     if two:
-        plan.stairs.append(_stairs(per_storey[0].hall.rect, depth, rng))
+        plan.stairs.append(wall_flight(per_storey[0].hall.rect, depth, rng))
     _transform(plan, width, depth, bool(rng.random() < 0.5), bool(rng.random() < 0.5))
     return plan
 
 
-def generate_plan_v2(rng: np.random.Generator, two_storey: bool | None = None) -> FloorPlan:
-    """A random v2 house plan (one or two storeys as asked, else drawn); a sample that breaks
-    a house rule is redrawn from the stream."""
+def generate_plan_v2(
+    rng: np.random.Generator, two_storey: bool | None = None, spans: RoomSpans = SPAN
+) -> FloorPlan:
+    """A random v2 house plan (one or two storeys as asked, else drawn), rooms sized from
+    `spans`; a sample that breaks a house rule is redrawn from the stream."""
     problem: FloorPlanError | None = None
     for _ in range(20):
         try:
-            plan = _draw(rng, two_storey)
+            plan = _draw(rng, two_storey, spans)
             check_plan_v2(plan)
             return plan
         except FloorPlanError as exc:

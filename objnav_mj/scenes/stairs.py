@@ -1,4 +1,5 @@
-"""Staircase geometry (pure geometry, no MuJoCo): solid tread blocks, a landing, balustrades.
+"""Stairs: where a flight goes in a plan, and its geometry (pure geometry, no MuJoCo): solid
+tread blocks, a landing, balustrades.
 
 Each step is a solid block from the lower floor to its tread, so nothing hides under the flight
 and every walkable top is one riser (at most 0.18 m, below MAX_STEP_UP) above the previous one.
@@ -12,11 +13,22 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from objnav_mj.constants import STOREY_HEIGHT
-from objnav_mj.scenes.plan_model import Rect, StairFlight
+import numpy as np
+
+from objnav_mj.constants import MAX_STEP_UP, STOREY_HEIGHT
+from objnav_mj.scenes.plan_model import WALL_HALF, FloorPlanError, Rect, StairFlight, draw_cm
 
 RAIL_HEIGHT = 0.9
-RAIL_HALF = 0.025
+RAIL_HALF = 0.025  # half thickness of a balustrade panel
+LANDING_P = 0.5
+MAX_RISER = 0.18
+N_RISERS = math.ceil(STOREY_HEIGHT / MAX_RISER - 1e-9)  # 17 risers of 0.176 m
+TREAD = (0.28, 0.30)
+STAIR_WIDTH = (0.95, 1.1)
+LANDING_DEPTH = (1.0, 1.2)
+STAIR_INSET = WALL_HALF + 0.01  # gap between the stairs and the wall skin behind them
+
+assert STOREY_HEIGHT / N_RISERS <= MAX_RISER <= MAX_STEP_UP
 
 
 @dataclass(frozen=True)
@@ -172,3 +184,20 @@ def approach_zone(flight: StairFlight, depth: float = 1.0) -> tuple[Rect, Rect]:
         "-x": (Rect(r.x1, r.y0, r.x1 + depth, r.y1), Rect(r.x0 - depth, r.y0, r.x0, r.y1)),
     }
     return zones[flight.up]
+
+
+def wall_flight(hall: Rect, depth: float, rng: np.random.Generator) -> StairFlight:
+    """A straight flight along the hall column's outer wall (x = hall.x0), climbing +y, with a
+    mid landing in LANDING_P of the flights (FloorPlanError when the hall is too short)."""
+    width = draw_cm(rng, *STAIR_WIDTH)
+    tread = draw_cm(rng, *TREAD)
+    landing = draw_cm(rng, *LANDING_DEPTH) if rng.random() < LANDING_P else 0.0
+    n_treads = N_RISERS - 1 - (1 if landing else 0)
+    run = round(n_treads * tread + landing, 3)
+    y_lo, y_hi = 1.4, depth - 1.4 - run
+    if y_hi < y_lo:
+        raise FloorPlanError(f"a {run:.2f} m staircase does not fit a {depth:.2f} m hall")
+    y0 = draw_cm(rng, y_lo, y_hi)
+    x0 = hall.x0 + STAIR_INSET
+    rect = Rect(round(x0, 3), y0, round(x0 + width, 3), round(y0 + run, 3))
+    return StairFlight(0, 0, rect, "+y", N_RISERS, tread, landing, "e")

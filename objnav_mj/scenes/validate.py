@@ -30,6 +30,7 @@ from objnav_mj.scenes.metadata import (
     SceneMetadata,
     parse_object_geom_name,
 )
+from objnav_mj.scenes.scene_model import load_model
 
 CELL = 0.05
 OBSTACLE_Z_MIN = 0.05  # geoms entirely below this (rugs, floors) never block
@@ -57,20 +58,6 @@ class ValidationReport:
     @property
     def ok(self) -> bool:
         return not self.problems
-
-
-def load_model(xml_path: Path) -> mujoco.MjModel:
-    """Compile a scene MJCF, turning MuJoCo's parse errors into SceneFileError naming the file."""
-    xml_path = Path(xml_path)
-    if not xml_path.is_file():
-        raise SceneFileError(f"{xml_path}: scene file not found")
-    try:
-        return mujoco.MjModel.from_xml_path(str(xml_path))
-    except ValueError as exc:
-        msg = " ".join(str(exc).split()) or "unknown error"
-        raise SceneFileError(
-            f"{xml_path}: cannot load MJCF (truncated or corrupt?): {msg}"
-        ) from exc
 
 
 def geom_world_aabbs(model: mujoco.MjModel) -> np.ndarray:
