@@ -1,8 +1,9 @@
-"""House generation: floor plan -> furnishing -> MJCF + metadata, resampled until valid.
+"""House generation: a generator version's recipe run stage by stage (floor plan ->
+furnishing -> MJCF -> metadata -> validation), resampled until valid.
 
-`generate_house(seed)` is a pure function of the seed and GENERATOR_VERSION: attempt k uses
-`numpy.random.default_rng([seed, k])` (and per-room streams derived from it), so retries are
-deterministic too.
+`generate_house(seed, generator_version)` is a pure function of the seed and the version: attempt
+k uses `numpy.random.default_rng([seed, k])` (and per-room streams derived from it), so retries
+are deterministic too. The recipes are in `recipes.py`, their stages described in `stages.py`.
 """
 
 from __future__ import annotations
@@ -14,15 +15,10 @@ import numpy as np
 
 from objnav_mj.errors import ObjnavError
 from objnav_mj.mj import mujoco
-from objnav_mj.scenes.metadata import Room, SceneMetadata, save_metadata
-from objnav_mj.scenes.mjcf import build_spec
-from objnav_mj.scenes.placement import ObjectInstance, furnish_room
-from objnav_mj.scenes.plan_model import FloorPlan
-from objnav_mj.scenes.plan_v1 import generate_floor_plan
-from objnav_mj.scenes.priors import default_priors
-from objnav_mj.scenes.sidecar_entries import door_entries, object_entry, rounded
-from objnav_mj.scenes.validate import validate_model
-from objnav_mj.scenes.version import GENERATOR_VERSION, GENERATOR_VERSIONS
+from objnav_mj.scenes.metadata import SceneMetadata, save_metadata
+from objnav_mj.scenes.recipes import GENERATORS
+from objnav_mj.scenes.stages import GeneratorRecipe
+from objnav_mj.scenes.version import GENERATOR_VERSIONS
 
 log = logging.getLogger(__name__)
 MAX_ATTEMPTS = 20
@@ -36,49 +32,27 @@ class GeneratorVersionError(ObjnavError, ValueError):
     """A generator version that does not exist was asked for."""
 
 
-def _metadata(seed: int, plan: FloorPlan, objects: list[ObjectInstance]) -> SceneMetadata:
-    """The sidecar metadata (numbers rounded so the JSON bytes are stable)."""
-    b = plan.bounds
-    rooms = [
-        Room(id=r.id, type=r.type, polygon=[(rounded(x), rounded(y)) for x, y in r.rect.polygon()])
-        for r in plan.rooms
-    ]
-    doors = door_entries(plan.doors)
-    objs = [object_entry(inst) for inst in objects]
-    return SceneMetadata(
-        generator_version=GENERATOR_VERSION,
-        seed=seed,
-        floor_z=0.0,
-        bounds_min=(rounded(b.x0), rounded(b.y0)),
-        bounds_max=(rounded(b.x1), rounded(b.y1)),
-        rooms=rooms,
-        doors=doors,
-        objects=objs,
-    )
-
-
-def _attempt(seed: int, attempt: int) -> tuple[str, SceneMetadata, list[str]]:
-    """One deterministic sample for (seed, attempt): MJCF text, metadata, validation problems."""
+def attempt_house(
+    recipe: GeneratorRecipe, seed: int, attempt: int
+) -> tuple[str, SceneMetadata, list[str]]:
+    """One deterministic sample of `recipe` for (seed, attempt): MJCF text, metadata and
+    validation problems. The plan draws from `default_rng([seed, attempt])`, the looks and
+    lights from `default_rng([seed, attempt, 999])`."""
     rng = np.random.default_rng([seed, attempt])
-    plan = generate_floor_plan(rng)
-    priors = default_priors()
-    instances: list[ObjectInstance] = []
-    for room in plan.rooms:
-        room_rng = np.random.default_rng([seed, attempt, 1000 + room.id])
-        for placed in furnish_room(room, plan, priors.get(room.type), room_rng):
-            instances.append(ObjectInstance(len(instances) + 1, placed))
+    plan = recipe.floor_plan(rng, seed, recipe.room_spans)
+    instances = recipe.furnish(plan, seed, attempt, recipe.priors(), recipe.catalogue)
     style_rng = np.random.default_rng([seed, attempt, 999])
-    spec = build_spec(plan, instances, style_rng, f"house_{seed}")
+    spec = recipe.write_mjcf(plan, instances, style_rng, f"house_{seed}")
     xml = spec.to_xml()
-    meta = _metadata(seed, plan, instances)
+    meta = recipe.metadata(recipe.version, seed, plan, instances)
     model = mujoco.MjModel.from_xml_string(xml)
-    report = validate_model(model, meta, f"house_{seed} attempt {attempt}")
+    report = recipe.validate(model, meta, f"house_{seed} attempt {attempt}")
     return xml, meta, report.problems
 
 
 def check_generator_version(version: int) -> int:
-    """`version` if a generator of that number exists, else GenerationVersionError."""
-    if version not in GENERATOR_VERSIONS:
+    """`version` if a generator of that number exists, else GeneratorVersionError."""
+    if version not in GENERATOR_VERSIONS or version not in GENERATORS:
         raise GeneratorVersionError(
             f"generator version {version!r} does not exist (choose from "
             f"{', '.join(str(v) for v in sorted(GENERATOR_VERSIONS))})"
@@ -87,18 +61,14 @@ def check_generator_version(version: int) -> int:
 
 
 def generate_house(seed: int, generator_version: int = 1) -> tuple[str, SceneMetadata]:
-    """MJCF text and metadata of house `seed` by generator `generator_version` (1 or 2);
-    invalid samples are redrawn deterministically."""
+    """MJCF text and metadata of house `seed` by generator `generator_version` (a registered
+    recipe); invalid samples are redrawn deterministically."""
     if seed < 0:
         raise ValueError(f"seed must be non-negative, got {seed}")
-    check_generator_version(generator_version)
-    if generator_version == 2:
-        from objnav_mj.scenes.generate_v2 import attempt_v2 as attempt_fn
-    else:
-        attempt_fn = _attempt
+    recipe = GENERATORS[check_generator_version(generator_version)]
     problems: list[str] = []
     for attempt in range(MAX_ATTEMPTS):
-        xml, meta, problems = attempt_fn(seed, attempt)
+        xml, meta, problems = attempt_house(recipe, seed, attempt)
         if not problems:
             return xml, meta
         log.info("house %d attempt %d invalid: %s", seed, attempt, "; ".join(problems[:3]))

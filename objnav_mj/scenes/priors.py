@@ -85,13 +85,17 @@ def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
     return out
 
 
-@lru_cache(maxsize=1)
+@lru_cache(maxsize=8)
+def cached_priors(path: Path) -> dict[str, RoomPrior]:
+    """A priors file read once per process (generator recipes name theirs by path)."""
+    return load_priors(path)
+
+
 def default_priors() -> dict[str, RoomPrior]:
-    """The packaged priors (cached: read once per process)."""
-    return load_priors(PRIORS_PATH)
+    """The packaged v1 priors (cached: read once per process)."""
+    return cached_priors(PRIORS_PATH)
 
 
-@lru_cache(maxsize=1)
 def priors_v2() -> dict[str, RoomPrior]:
     """Generator v2's packaged priors (cached)."""
-    return load_priors(PRIORS_V2_PATH)
+    return cached_priors(PRIORS_V2_PATH)

@@ -1,13 +1,15 @@
-"""Sidecar entries both generator versions write the same way (numbers rounded, so the JSON
-bytes are stable across platforms)."""
+"""The metadata stage: a generated plan and its objects as the scene's sidecar (metadata.py's
+models), numbers rounded so the JSON bytes are stable across platforms. The entries every
+version writes the same way come first, then each version's whole sidecar."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-from objnav_mj.scenes.metadata import Door, SceneObject
+from objnav_mj.constants import STOREY_HEIGHT
+from objnav_mj.scenes.metadata import Door, Room, SceneMetadata, SceneObject, Stairs, Storey
 from objnav_mj.scenes.placement import ObjectInstance
-from objnav_mj.scenes.plan_model import PlanDoor
+from objnav_mj.scenes.plan_model import FloorPlan, PlanDoor
 
 
 def rounded(v: float, nd: int = 4) -> float:
@@ -45,4 +47,69 @@ def object_entry(inst: ObjectInstance, **extra: int) -> SceneObject:
         aabb_min=(rounded(fp.x0), rounded(fp.y0), rounded(p.z + lo[2])),
         aabb_max=(rounded(fp.x1), rounded(fp.y1), rounded(p.z + hi[2])),
         **extra,
+    )
+
+
+def metadata_v1(
+    version: str, seed: int, plan: FloorPlan, objects: list[ObjectInstance]
+) -> SceneMetadata:
+    """The v1 sidecar of generator `version` (one storey; numbers rounded)."""
+    b = plan.bounds
+    rooms = [
+        Room(id=r.id, type=r.type, polygon=[(rounded(x), rounded(y)) for x, y in r.rect.polygon()])
+        for r in plan.rooms
+    ]
+    doors = door_entries(plan.doors)
+    objs = [object_entry(inst) for inst in objects]
+    return SceneMetadata(
+        generator_version=version,
+        seed=seed,
+        floor_z=0.0,
+        bounds_min=(rounded(b.x0), rounded(b.y0)),
+        bounds_max=(rounded(b.x1), rounded(b.y1)),
+        rooms=rooms,
+        doors=doors,
+        objects=objs,
+    )
+
+
+def metadata_v2(
+    version: str, seed: int, plan: FloorPlan, objects: list[ObjectInstance]
+) -> SceneMetadata:
+    """The v2 sidecar of generator `version`: storeys, stairs, per-room and per-object storey
+    (numbers rounded)."""
+    b = plan.bounds
+    storey_of = {r.id: r.storey for r in plan.rooms}
+    rooms = [
+        Room(
+            id=r.id,
+            type=r.type,
+            polygon=[(rounded(x), rounded(y)) for x, y in r.polygon()],
+            storey=r.storey,
+        )
+        for r in plan.rooms
+    ]
+    doors = door_entries(plan.doors)
+    objs = [object_entry(inst, storey=storey_of[inst.placed.room_id]) for inst in objects]
+    return SceneMetadata(
+        generator_version=version,
+        seed=seed,
+        floor_z=0.0,
+        bounds_min=(rounded(b.x0), rounded(b.y0)),
+        bounds_max=(rounded(b.x1), rounded(b.y1)),
+        rooms=rooms,
+        doors=doors,
+        objects=objs,
+        storeys=[
+            Storey(index=k, floor_z=rounded(k * STOREY_HEIGHT)) for k in range(plan.n_storeys)
+        ],
+        stairs=[
+            Stairs(
+                id=s.id,
+                bottom_storey=s.bottom,
+                top_storey=s.bottom + 1,
+                footprint=[(rounded(x), rounded(y)) for x, y in s.rect.polygon()],
+            )
+            for s in plan.stairs
+        ],
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -14,6 +15,7 @@ from objnav_mj.constants import TARGET_CATEGORIES
 from objnav_mj.scenes import generate as gen
 from objnav_mj.scenes.catalogue import BUILDERS
 from objnav_mj.scenes.metadata import load_metadata, parse_object_geom_name
+from objnav_mj.scenes.recipes import GENERATORS
 from objnav_mj.scenes.version import GENERATOR_VERSION
 
 SEEDS = (0, 1, 11)  # the seeds conftest's house_dir holds
@@ -105,7 +107,8 @@ def test_different_seeds_differ(house_dir: Path) -> None:
 
 
 def test_invalid_sample_is_redrawn_deterministically(monkeypatch: pytest.MonkeyPatch) -> None:
-    real = gen.validate_model
+    recipe = GENERATORS[1]
+    real = recipe.validate
     calls: list[str] = []
 
     def fail_first(model, meta, label):
@@ -115,12 +118,12 @@ def test_invalid_sample_is_redrawn_deterministically(monkeypatch: pytest.MonkeyP
             report.problems.append("forced failure")
         return report
 
-    monkeypatch.setattr(gen, "validate_model", fail_first)
+    monkeypatch.setitem(GENERATORS, 1, dataclasses.replace(recipe, validate=fail_first))
     xml, meta = gen.generate_house(2)
     assert calls == ["house_2 attempt 0", "house_2 attempt 1"]
-    monkeypatch.setattr(gen, "validate_model", real)
-    first, _ = gen._attempt(2, 0)[:2]
-    second = gen._attempt(2, 1)[0]
+    monkeypatch.setitem(GENERATORS, 1, recipe)
+    first, _ = gen.attempt_house(recipe, 2, 0)[:2]
+    second = gen.attempt_house(recipe, 2, 1)[0]
     assert xml == second and xml != first
     again, _ = gen.generate_house(2)
     assert again == first, "without the forced failure attempt 0 is used"
@@ -128,7 +131,7 @@ def test_invalid_sample_is_redrawn_deterministically(monkeypatch: pytest.MonkeyP
 
 def test_unrecoverable_seed_raises(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(gen, "MAX_ATTEMPTS", 2)
-    monkeypatch.setattr(gen, "_attempt", lambda seed, attempt: ("", None, ["broken"]))
+    monkeypatch.setattr(gen, "attempt_house", lambda recipe, seed, attempt: ("", None, ["broken"]))
     with pytest.raises(gen.GenerationError, match="seed 9"):
         gen.generate_house(9)
 

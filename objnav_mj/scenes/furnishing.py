@@ -1,33 +1,41 @@
-"""Generator version 2: one seed -> a furnished one- or two-storey house (MJCF + metadata).
+"""The furnishing stage: every room of a floor plan furnished from the recipe's placement priors
+and furniture catalogue (`placement.py` places one room), objects numbered scene-wide.
 
-Same contract as version 1 (`generate.py`): attempt k of seed s draws from
-`numpy.random.default_rng([s, k])` (per-room streams derived from it) and a sample that fails
-validation is redrawn deterministically.
+Room k of attempt a of seed s draws from `numpy.random.default_rng([s, a, 1000 + k])`, so a
+room's furniture does not depend on the rooms furnished before it.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 
 import numpy as np
 
 from objnav_mj.constants import STOREY_HEIGHT
-from objnav_mj.mj import mujoco
-from objnav_mj.scenes.metadata import (
-    Room,
-    SceneMetadata,
-    Stairs,
-    Storey,
-)
-from objnav_mj.scenes.mjcf_v2 import build_spec_v2
+from objnav_mj.scenes.furniture_parts import Builder
 from objnav_mj.scenes.placement import ObjectInstance, RoomGrid, furnish_room
 from objnav_mj.scenes.plan_model import FloorPlan, PlanDoor, PlanRoom, Rect, shared_edge
-from objnav_mj.scenes.plan_v2 import generate_plan_v2, two_storey_seed
-from objnav_mj.scenes.priors import priors_v2
-from objnav_mj.scenes.sidecar_entries import door_entries, object_entry, rounded
+from objnav_mj.scenes.priors import RoomPrior
 from objnav_mj.scenes.stairs import approach_zone, rail_band
-from objnav_mj.scenes.validate import validate_model
-from objnav_mj.scenes.version import GENERATOR_VERSIONS
+
+
+def furnish_plan_v1(
+    plan: FloorPlan,
+    seed: int,
+    attempt: int,
+    priors: Mapping[str, RoomPrior],
+    catalogue: Mapping[str, Builder],
+) -> list[ObjectInstance]:
+    """Furnish every room of a one-storey plan (generator v1)."""
+    instances: list[ObjectInstance] = []
+    for room in plan.rooms:
+        room_rng = np.random.default_rng([seed, attempt, 1000 + room.id])
+        placed_all = furnish_room(room, plan, priors.get(room.type), room_rng, catalogue=catalogue)
+        for placed in placed_all:
+            instances.append(ObjectInstance(len(instances) + 1, placed))
+    return instances
+
 
 LEAF_KEEPOUT = 0.1  # furniture keeps this far from an open door leaf
 
@@ -66,10 +74,15 @@ def _exterior_sides(r: Rect, bounds: Rect) -> list[str]:
     return sides
 
 
-def furnish_plan_v2(plan: FloorPlan, seed: int, attempt: int) -> list[ObjectInstance]:
+def furnish_plan_v2(
+    plan: FloorPlan,
+    seed: int,
+    attempt: int,
+    priors: Mapping[str, RoomPrior],
+    catalogue: Mapping[str, Builder],
+) -> list[ObjectInstance]:
     """Furnish each room's main rectangle (L extensions stay free floor), keeping doorways,
     open leaves and stair approaches clear; z is raised to each room's storey."""
-    priors = priors_v2()
     bounds = plan.bounds
     instances: list[ObjectInstance] = []
     for room in plan.rooms:
@@ -108,6 +121,7 @@ def furnish_plan_v2(plan: FloorPlan, seed: int, attempt: int) -> list[ObjectInst
             grid,
             _exterior_sides(room.rect, bounds),
             strict=True,
+            catalogue=catalogue,
         )
         base = room.storey * STOREY_HEIGHT
         for p in placed:
@@ -115,56 +129,3 @@ def furnish_plan_v2(plan: FloorPlan, seed: int, attempt: int) -> list[ObjectInst
                 ObjectInstance(len(instances) + 1, dataclasses.replace(p, z=p.z + base))
             )
     return instances
-
-
-def metadata_v2(seed: int, plan: FloorPlan, objects: list[ObjectInstance]) -> SceneMetadata:
-    """The v2 sidecar: storeys, stairs, per-room and per-object storey (numbers rounded)."""
-    b = plan.bounds
-    storey_of = {r.id: r.storey for r in plan.rooms}
-    rooms = [
-        Room(
-            id=r.id,
-            type=r.type,
-            polygon=[(rounded(x), rounded(y)) for x, y in r.polygon()],
-            storey=r.storey,
-        )
-        for r in plan.rooms
-    ]
-    doors = door_entries(plan.doors)
-    objs = [object_entry(inst, storey=storey_of[inst.placed.room_id]) for inst in objects]
-    return SceneMetadata(
-        generator_version=GENERATOR_VERSIONS[2],
-        seed=seed,
-        floor_z=0.0,
-        bounds_min=(rounded(b.x0), rounded(b.y0)),
-        bounds_max=(rounded(b.x1), rounded(b.y1)),
-        rooms=rooms,
-        doors=doors,
-        objects=objs,
-        storeys=[
-            Storey(index=k, floor_z=rounded(k * STOREY_HEIGHT)) for k in range(plan.n_storeys)
-        ],
-        stairs=[
-            Stairs(
-                id=s.id,
-                bottom_storey=s.bottom,
-                top_storey=s.bottom + 1,
-                footprint=[(rounded(x), rounded(y)) for x, y in s.rect.polygon()],
-            )
-            for s in plan.stairs
-        ],
-    )
-
-
-def attempt_v2(seed: int, attempt: int) -> tuple[str, SceneMetadata, list[str]]:
-    """One deterministic v2 sample for (seed, attempt): MJCF text, metadata, problems."""
-    rng = np.random.default_rng([seed, attempt])
-    plan = generate_plan_v2(rng, two_storey_seed(seed))
-    instances = furnish_plan_v2(plan, seed, attempt)
-    style_rng = np.random.default_rng([seed, attempt, 999])
-    spec = build_spec_v2(plan, instances, style_rng, f"house_{seed}")
-    xml = spec.to_xml()
-    meta = metadata_v2(seed, plan, instances)
-    model = mujoco.MjModel.from_xml_string(xml)
-    report = validate_model(model, meta, f"house_{seed} attempt {attempt}")
-    return xml, meta, report.problems
