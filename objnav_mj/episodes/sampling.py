@@ -17,10 +17,10 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
 from objnav_mj.seeding import stable_hash
+from objnav_mj.sim.action_lattice import plan_actions
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.config import SimConfig
-from objnav_mj.sim.env import GoalPoints
-from objnav_mj.sim.oracle import plan_actions
+from objnav_mj.sim.goal_points import GoalPoints
 from objnav_mj.sim.world import World
 from objnav_mj.types import TARGET_CATEGORIES
 

@@ -40,9 +40,9 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
 from objnav_mj.episodes.sampling import scene_goals
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
+from objnav_mj.sim.action_lattice import plan_actions
 from objnav_mj.sim.collision import agent_collides
-from objnav_mj.sim.env import GoalPoints
-from objnav_mj.sim.oracle import plan_actions
+from objnav_mj.sim.goal_points import GoalPoints
 from objnav_mj.sim.world import World
 from objnav_mj.types import TARGET_CATEGORIES
 

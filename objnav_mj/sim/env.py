@@ -31,9 +31,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from pydantic import ValidationError
-from scipy.spatial import cKDTree
 
-from objnav_mj.constants import MAX_STEP_UP, wrap_angle
+from objnav_mj.config_files import load_yaml_mapping
+from objnav_mj.constants import wrap_angle
 from objnav_mj.episodes.schema import Episode, load_episodes
 from objnav_mj.episodes.splits import resolve_scene_path
 from objnav_mj.errors import format_validation_error
@@ -42,6 +42,7 @@ from objnav_mj.scenes.metadata import SceneMetadata
 from objnav_mj.sim import metrics
 from objnav_mj.sim.collision import agent_collides, move_forward
 from objnav_mj.sim.config import SimConfig, SimConfigError
+from objnav_mj.sim.goal_points import GoalPoints
 from objnav_mj.sim.grid import NavigableGrid
 from objnav_mj.sim.renderer import EgoRenderer
 from objnav_mj.sim.reward import objectnav_reward
@@ -447,31 +448,10 @@ def _as_sim_config(config: SimConfig | dict[str, Any] | str | Path | None) -> Si
         return config
     where = "sim config: "
     if not isinstance(config, dict):
-        # the run configuration's hardened YAML reader (size, encoding, alias limits)
-        from objnav_mj.bench.config import load_yaml_mapping
-
+        # the hardened YAML reader (size, encoding, alias limits)
         where = f"{config}: "
         config = load_yaml_mapping(Path(config))
     try:
         return SimConfig.model_validate(config)
     except ValidationError as exc:
         raise SimConfigError(format_validation_error(exc, where)) from None
-
-
-class GoalPoints:
-    """Goal view points grouped by floor height: the euclidean x, y distance from a position to
-    the nearest view point on the agent's level (within a step of its feet; inf elsewhere)."""
-
-    def __init__(self, view_points: np.ndarray) -> None:
-        pts = np.asarray(view_points, dtype=np.float64).reshape(-1, 3)
-        self.levels: dict[float, cKDTree] = {}
-        for z in np.unique(np.round(pts[:, 2], 3)):
-            self.levels[float(z)] = cKDTree(pts[np.abs(pts[:, 2] - z) < 1e-3][:, :2])
-
-    def distance(self, xy: np.ndarray, z: float) -> float:
-        """Distance in x, y to the nearest view point on the level of z."""
-        best = float("inf")
-        for level, tree in self.levels.items():
-            if abs(level - z) <= MAX_STEP_UP:
-                best = min(best, float(tree.query(np.asarray(xy, dtype=np.float64)[:2])[0]))
-        return best

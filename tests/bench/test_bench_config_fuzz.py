@@ -7,13 +7,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from objnav_mj.bench.config import (
-    MAX_CONFIG_NODES,
-    ConfigError,
-    RunConfig,
-    build_run_config,
-    load_yaml_text,
-)
+from objnav_mj.bench.config import RunConfig, build_run_config
+from objnav_mj.config_files import MAX_CONFIG_NODES, ConfigError, load_yaml_text
 
 _KEYS = st.sampled_from(
     ["seed", "split", "name", "workers", "sim", "agent", "vlm", "max_steps", "variant", "x"]

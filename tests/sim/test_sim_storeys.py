@@ -239,8 +239,8 @@ def _plan_length(plan: list) -> float:
 
 @pytest.mark.parametrize("category,start", [("bed", (6.5, 3.0, 0.0)), ("sofa", (2.0, 2.0, 3.0))])
 def test_weighted_search_finds_a_path_within_its_bound(two, category, start):
-    from objnav_mj.sim.env import GoalPoints
-    from objnav_mj.sim.oracle import plan_actions
+    from objnav_mj.sim.action_lattice import plan_actions
+    from objnav_mj.sim.goal_points import GoalPoints
 
     goals = scene_goals(two, [category])[category]
     points = GoalPoints(np.concatenate([np.asarray(g.view_points) for g in goals]))
