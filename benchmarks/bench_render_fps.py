@@ -43,7 +43,7 @@ RENDER_PRIVILEGED = "renderer only, RGB+depth+privileged semantic"
 
 
 def _episode_for(scene: Path, root: Path) -> object:
-    from objnav_mj.episodes.sampling import sample_scene_episodes
+    from objnav_mj.episodes.sampling_v1 import sample_scene_episodes
     from objnav_mj.sim.config import SimConfig
     from objnav_mj.sim.world import World
 

@@ -29,6 +29,7 @@ rule or the start room), and the relaxation is logged.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 from collections import Counter
@@ -38,8 +39,10 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
-from objnav_mj.episodes.sampling import scene_goals
+from objnav_mj.episodes.goals import scene_goals
+from objnav_mj.episodes.jobs import HousePlan, SceneJob
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
+from objnav_mj.seeding import stable_hash
 from objnav_mj.sim.action_lattice import plan_actions
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.goal_points import GoalPoints
@@ -320,3 +323,66 @@ def _sample_one(
                 },
             )
     return None
+
+
+def sample_house(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
+    """The v2 sampler on one house's job: its share of the split's plan when planned (v2
+    defaults when `job.sampling` is not a v2 config)."""
+    v2 = job.sampling if isinstance(job.sampling, SamplingConfigV2) else SamplingConfigV2()
+    plan = job.plan
+    return sample_scene_episodes_v2(
+        world,
+        job.scene_id,
+        job.per_scene,
+        rng,
+        v2,
+        plan.categories if plan is not None else None,
+        plan.rarest_first if plan is not None else None,
+        plan.strata if plan is not None else None,
+    )
+
+
+def plan_houses(
+    jobs: list[SceneJob], per_scene: int, seed: int, sampling: BaseModel | None
+) -> list[SceneJob]:
+    """The v2 jobs with each house's share of one split-wide category plan (category_plan.py),
+    from the instance counts in the houses' metadata, and, when the strata are weighted, of
+    the split's d0 strata quotas; each plan draws from its own stream."""
+    from objnav_mj.episodes.category_plan import plan_categories
+    from objnav_mj.scenes.derive import scene_metadata
+
+    v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
+    n_cross = int(round(v2.cross_storey_share * per_scene))
+    counts, reserved = [], []
+    for job in jobs:
+        meta = scene_metadata(job.xml)
+        held: dict[str, int] = {}
+        storeys: dict[str, set[int]] = {}
+        for obj in meta.objects:
+            if obj.category in v2.categories:
+                held[obj.category] = held.get(obj.category, 0) + 1
+                storeys.setdefault(obj.category, set()).add(obj.storey or 0)
+        counts.append(held)
+        one_storey = {c for c, ks in storeys.items() if len(ks) == 1}
+        reserved.append((one_storey, n_cross if len(meta.storeys or ()) > 1 else 0))
+    rng = np.random.default_rng([seed, stable_hash("category_plan", byteorder="little")])
+    plans = plan_categories(
+        counts,
+        v2.categories,
+        per_scene,
+        rng,
+        share_bounds=v2.share_bounds,
+        max_single=v2.max_single_per_house,
+        max_multi=v2.max_multi_per_house,
+        reserved=reserved,
+    )
+    totals = Counter(c for plan in plans for c in plan)
+    rarest_first = sorted(v2.categories, key=lambda c: (totals[c], v2.categories.index(c)))
+    strata: list[list[int] | None] = [None] * len(jobs)  # equal shares: each house cycles
+    if v2.strata_weights is not None:
+        strata_rng = np.random.default_rng([seed, stable_hash("strata_plan", byteorder="little")])
+        strata = strata_quotas(v2, len(jobs), per_scene, strata_rng)
+    return [
+        dataclasses.replace(job, plan=HousePlan(plan, rarest_first, house_strata))
+        for job, plan, house_strata in zip(jobs, plans, strata, strict=True)
+    ]

@@ -6,11 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from objnav_mj.episodes.sampling import (
-    SamplingConfig,
-    generate_episodes_for_dir,
-    sample_scene_episodes,
-)
+from objnav_mj.episodes.sampling import generate_episodes_for_dir
+from objnav_mj.episodes.sampling_v1 import SamplingConfig, sample_scene_episodes
 from objnav_mj.episodes.schema import episodes_to_bytes
 from objnav_mj.sim.collision import agent_collides
 from objnav_mj.sim.config import SimConfig

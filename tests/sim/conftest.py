@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from objnav_mj.episodes.sampling import sample_scene_episodes
+from objnav_mj.episodes.sampling_v1 import sample_scene_episodes
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.env import ObjectNavEnv
 from objnav_mj.sim.world import World

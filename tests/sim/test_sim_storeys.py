@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from objnav_mj.constants import MAX_STEP_UP
-from objnav_mj.episodes.sampling import scene_goals
+from objnav_mj.episodes.goals import scene_goals
 from objnav_mj.episodes.schema import Episode, yaw_to_quaternion
 from objnav_mj.sim.collision import agent_collides, move_forward
 from objnav_mj.sim.config import SimConfig
