@@ -1,7 +1,7 @@
 # Placement priors per room type: what is placed, how often, how many and where.
 #
 # Each entry of `objects` is tried in order (so big or anchoring pieces come first):
-#   category   furniture category (objnav_mj/scenes/furniture.py BUILDERS)
+#   category   furniture category (objnav_mj/scenes/catalogue.py BUILDERS)
 #   variant    model variant ('' = default), e.g. chair: dining | arm | office
 #   name       optional handle that later entries refer to as `anchor`
 #   prob       probability that the entry is used at all in a room of this type
