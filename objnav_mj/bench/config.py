@@ -3,12 +3,12 @@
 Precedence, lowest first: field defaults < `--config FILE.yaml` < command-line flags <
 `key=value` overrides (dotted keys, values parsed as YAML scalars). Every error is a
 `ConfigError` whose one-line message names the key (and the file, for YAML), with the value cut
-to a short prefix. A config file is untrusted: files over `MAX_CONFIG_BYTES` and documents whose
-YAML aliases expand past `MAX_CONFIG_NODES` nodes (a "billion laughs" bomb) are refused before
-anything is built from them. Numbers are bounded before a run touches a file or lock: an
-integer must be written in decimal (hex, octal, sexagesimal and 5000-digit ones stay text, which
-an integer field refuses naming the key) and fit in 64 bits, a float must be finite
-(`check_scalars`), and every integer that sizes memory or work has an upper bound in its field.
+to a short prefix. A config file is untrusted: it is read through `objnav_mj/config_files.py`,
+which refuses oversized files and alias bombs before anything is built from them. Numbers are
+bounded before a run touches a file or lock: an integer must be written in decimal (hex, octal,
+sexagesimal and 5000-digit ones stay text, which an integer field refuses naming the key) and
+fit in 64 bits, a float must be finite (`check_scalars`), and every integer that sizes memory or
+work has an upper bound in its field.
 """
 
 from __future__ import annotations
@@ -28,11 +28,14 @@ from pydantic import (
     model_validator,
 )
 
-from objnav_mj import safe_yaml
 from objnav_mj.agent.config import FLAT_KEY_PATHS, AgentConfig, EmbodimentConfig, nest_flat_keys
 from objnav_mj.bench.failures import FailureConfig
-from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
-from objnav_mj.safe_io import read_regular
+from objnav_mj.config_files import (
+    ConfigError,
+    load_yaml_mapping,
+    load_yaml_text,
+)
+from objnav_mj.errors import format_validation_error, short_repr
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.variants import AGENT_VARIANTS
 from objnav_mj.vlm.config import VLMConfig
@@ -45,18 +48,10 @@ the truth, the agent's are copied from them (setting a different `agent.embodime
 an error)."""
 
 
-MAX_CONFIG_BYTES = 1024 * 1024
-"""Largest config file read (real ones are a few hundred bytes)."""
-MAX_CONFIG_NODES = safe_yaml.MAX_YAML_NODES
-"""Most YAML nodes a config may expand to, aliases counted at every use."""
 MAX_CONFIG_INT = 2**63 - 1
 """Largest |integer| a config holds (a seed, a count): what a 64-bit field stores."""
 MAX_WORKERS = 1024
 """Most worker processes a run may ask for."""
-
-
-class ConfigError(ObjnavError, ValueError):
-    """A bad configuration file, key or value; the one-line message names it."""
 
 
 class RunConfig(BaseModel):
@@ -203,31 +198,6 @@ def validate_run_config(raw: dict[str, Any], where: str = "") -> RunConfig:
         raise ConfigError(format_validation_error(exc, where, "config key")) from None
     check_scalars(config.model_dump(), where)
     return config
-
-
-def load_yaml_text(text: str, where: str) -> Any:  # noqa: ANN401 - any YAML document
-    """The bounded YAML loader (`objnav_mj.safe_yaml`); ConfigError naming `where`."""
-    return safe_yaml.load_yaml_text(text, where, ConfigError, MAX_CONFIG_NODES)
-
-
-def load_yaml_mapping(path: Path, follow_symlinks: bool = True) -> dict[str, Any]:
-    """Read a YAML mapping, naming the file on any error (not a regular file, size, encoding,
-    syntax, aliases): the one YAML loader of untrusted files (`--config`, a run directory's
-    config.yaml, sim configs); `follow_symlinks=False` for files inside a run directory."""
-    path = Path(path)
-    data = read_regular(path, MAX_CONFIG_BYTES, ConfigError, "config file", follow_symlinks)
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ConfigError(
-            f"{path}: not a text config (not UTF-8 at byte {exc.start}); expected YAML"
-        ) from None
-    raw = load_yaml_text(text, str(path))
-    if raw is None:
-        return {}
-    if not isinstance(raw, dict):
-        raise ConfigError(f"{path}: a config file must be a mapping, got {type(raw).__name__}")
-    return raw
 
 
 def _check_key(path: list[str], full: str) -> None:

@@ -27,6 +27,7 @@ from objnav_mj.scenes.floors import (
     plane_height,
     plane_polygon,
 )
+from objnav_mj.scenes.geom_extent import geom_corners
 from objnav_mj.scenes.metadata import (
     OBJECT_GEOM_RE,
     Room,
@@ -38,27 +39,10 @@ from objnav_mj.scenes.metadata import (
     load_metadata,
     metadata_path_for,
 )
+from objnav_mj.scenes.scene_model import load_model
 
 UNKNOWN_ROOM = "unknown"
 """Room type of a derived room (the MJCF does not say what a room is)."""
-
-_UNIT_CORNERS = np.array(
-    [[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=np.float64
-)
-
-
-def geom_corners(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> np.ndarray:
-    """World-frame points (Nx3) bounding geom g (after mj_kinematics): a mesh's vertices, else
-    the 8 corners of its local bounding box (MuJoCo aligns a mesh's box with its inertia axes,
-    which can be far from tight, so meshes use their vertices)."""
-    if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH and model.geom_dataid[g] >= 0:
-        mesh = int(model.geom_dataid[g])
-        start, count = int(model.mesh_vertadr[mesh]), int(model.mesh_vertnum[mesh])
-        local = model.mesh_vert[start : start + count].astype(np.float64)
-    else:
-        aabb = model.geom_aabb[g]
-        local = aabb[:3] + _UNIT_CORNERS * aabb[3:]
-    return local @ data.geom_xmat[g].reshape(3, 3).T + data.geom_xpos[g]
 
 
 def _yaw(matrix: np.ndarray) -> float:
@@ -152,8 +136,6 @@ def scene_metadata(xml_path: Path, model: mujoco.MjModel | None = None) -> Scene
     if sidecar.is_file():
         return load_metadata(sidecar)
     if model is None:
-        from objnav_mj.scenes.validate import load_model
-
         model = load_model(xml_path)
     try:
         return derive_metadata(model)

@@ -15,6 +15,7 @@ from shapely.geometry import Polygon, box
 from shapely.geometry.polygon import orient
 
 from objnav_mj.mj import mujoco
+from objnav_mj.scenes.geom_extent import geom_corners
 
 AGENT_GEOM_PREFIX = "objnav_agent"  # the simulator's own agent body, never part of a scene
 UP_COSINE = 0.99
@@ -54,7 +55,6 @@ def floor_geoms(model: mujoco.MjModel, data: mujoco.MjData) -> list[int]:
 def finite_box(model: mujoco.MjModel, data: mujoco.MjData) -> Polygon | None:
     """The x/y box of every finite scene geom (planes and the agent left out): what bounds a
     plane floor. None when the scene has no finite geom."""
-    from objnav_mj.scenes.derive import geom_corners  # derive imports this module
 
     names = geom_names(model)
     corners = [

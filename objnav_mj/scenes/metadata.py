@@ -28,7 +28,7 @@ from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from objnav_mj.errors import ObjnavError, format_validation_error
 from objnav_mj.safe_io import FiniteFloat, parse_json, read_regular
-from objnav_mj.scenes.furniture import BUILDERS
+from objnav_mj.scenes.catalogue import BUILDERS
 
 METADATA_SCHEMA_VERSION = 1
 V2_KEYS = ("storeys", "stairs")  # top-level keys only v2 scenes write

@@ -73,9 +73,9 @@ def scene_footprints(xml_path: str) -> SceneFootprints:
     from shapely.geometry import MultiPoint
 
     from objnav_mj.mj import mujoco
-    from objnav_mj.scenes.derive import geom_corners
     from objnav_mj.scenes.floors import AGENT_GEOM_PREFIX
-    from objnav_mj.scenes.validate import load_model
+    from objnav_mj.scenes.geom_extent import geom_corners
+    from objnav_mj.scenes.scene_model import load_model
 
     model = load_model(Path(xml_path))
     data = mujoco.MjData(model)
@@ -392,7 +392,7 @@ class EgoRenderer:
     ) -> dict[str, int]:
         """Category -> pixel count in the segmentation render of this view (geom-name tags)."""
         from objnav_mj.mj import mujoco
-        from objnav_mj.scenes.furniture import BUILDERS
+        from objnav_mj.scenes.catalogue import BUILDERS
         from objnav_mj.scenes.metadata import parse_object_geom_name
 
         self.camera.elevation = 0.0
@@ -421,7 +421,7 @@ def render_ego_views(xml_path: Path, out_png: Path, per_room: int = 1) -> Path:
     """A labelled grid of egocentric frames, `per_room` per room, written as one PNG."""
     from PIL import Image, ImageDraw
 
-    from objnav_mj.scenes.validate import load_model
+    from objnav_mj.scenes.scene_model import load_model
 
     xml_path = Path(xml_path)
     model = load_model(xml_path)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from objnav_mj.episodes.sampling import sample_scene_episodes
+from objnav_mj.episodes.sampling_v1 import sample_scene_episodes
 from objnav_mj.sim.env import ObjectNavEnv
 
 DATA = Path(__file__).parent / "data"
