@@ -26,15 +26,20 @@ class VariantEntry:
     name: str
     help: str
     uses_vlm: bool
+    privileged: bool = False  # reads ground truth (a ceiling, never a default)
 
 
 @dataclass(frozen=True)
 class BackendEntry:
-    """One VLM backend: its config name, a one-line description, its "module:attr" builder."""
+    """One VLM backend: its config name, a one-line description, its "module:attr" builder.
+
+    A privileged backend answers from the episode's ground truth: its builder takes
+    (VLMConfig, the bench's per-episode truth) and only the bench can call it."""
 
     name: str
     help: str
     builder: str
+    privileged: bool = False
 
 
 @dataclass(frozen=True)
@@ -54,6 +59,12 @@ AGENT_VARIANTS: dict[str, VariantEntry] = _table(
     VariantEntry("full", "frontiers ranked by the VLM value map (the paper's agent)", True),
     VariantEntry("frontier", "nearest-frontier exploration, no VLM (baseline)", False),
     VariantEntry("random", "random walk with the same detector and goal mode (baseline)", False),
+    VariantEntry(
+        "oracle_ranked",
+        "privileged: the frontier agent ranking frontiers by the true geodesic to the goal",
+        False,
+        privileged=True,
+    ),
 )
 """Every agent variant, in the order help texts list them; the first is the default."""
 
@@ -66,6 +77,18 @@ VLM_BACKENDS: dict[str, BackendEntry] = _table(
     BackendEntry("hf", "local transformers LLaVA-NeXT", "objnav_mj.vlm.factory:build_hf"),
     BackendEntry(
         "replay", "answers from a recorded exchange log", "objnav_mj.vlm.factory:build_replay"
+    ),
+    BackendEntry(
+        "oracle",
+        "privileged: scores from the true geodesic progress to the goal per image region",
+        "objnav_mj.bench.oracle_vlm:build_oracle",
+        privileged=True,
+    ),
+    BackendEntry(
+        "oracle_rooms",
+        "privileged: as oracle, to the nearest room of the target's room types",
+        "objnav_mj.bench.oracle_vlm:build_oracle",
+        privileged=True,
     ),
 )
 """Every VLM backend, in the order help texts list them; the first is the default."""

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from objnav_mj.agent.config import AgentConfig, AgentConfigError, DetectorConfig
 from objnav_mj.agent.detector import Detector, SemanticDetector, make_detector
+from objnav_mj.agent.exploration import FrontierCost
 from objnav_mj.agent.policy import Agent
 from objnav_mj.agent.records import StepRecord
 from objnav_mj.variants import AGENT_VARIANTS
@@ -23,6 +24,7 @@ __all__ = [
     "AgentConfigError",
     "Detector",
     "DetectorConfig",
+    "FrontierCost",
     "SemanticDetector",
     "StepRecord",
     "make_agent",
@@ -30,9 +32,13 @@ __all__ = [
 
 
 def make_agent(
-    config: AgentConfig, vlm: VLMBackend | None = None, detector: Detector | None = None
+    config: AgentConfig,
+    vlm: VLMBackend | None = None,
+    detector: Detector | None = None,
+    frontier_cost: FrontierCost | None = None,
 ) -> Agent:
-    """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it."""
+    """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it;
+    the privileged `oracle_ranked` needs `frontier_cost` (the bench's ground truth)."""
     client = None
     if AGENT_VARIANTS[config.variant].uses_vlm:
         if vlm is None:
@@ -49,4 +55,4 @@ def make_agent(
             send_action_history=config.use_action_history,
             send_map=config.use_map_image,
         )
-    return Agent(config, client, detector or make_detector(config.detector))
+    return Agent(config, client, detector or make_detector(config.detector), frontier_cost)

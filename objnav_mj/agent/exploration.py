@@ -6,7 +6,10 @@ Each variant is an object with one method, `act`, chosen from `STRATEGIES` by
 - `ValueMapFrontier` (full): frontiers ranked by the VLM value map (QueryValueMap), the
   nearest among the near-best (SelectExplorationWaypoint);
 - `NearestFrontier` (frontier): the same selection with every value equal: nearest frontier;
-- `RandomWalk` (random): forward while the map says the way is free, else a random turn.
+- `RandomWalk` (random): forward while the map says the way is free, else a random turn;
+- `OracleRankedFrontier` (oracle_ranked, privileged): the frontier minimising the path to it
+  plus a cost the caller injects (`FrontierCost`: the bench passes the true geodesic to the
+  goal); the agent never computes that cost itself.
 
 The frontier strategies also follow leads (a first sighting worth a closer look) and patrol
 when nothing is left to explore. See docs/agent.md, Frontier ranking and Policy.
@@ -16,6 +19,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 
 import numpy as np
 
@@ -40,6 +44,10 @@ from objnav_mj.constants import wrap_angle
 from objnav_mj.types import Action
 
 TURNS = (Action.TURN_LEFT, Action.TURN_RIGHT)
+
+FrontierCost = Callable[[np.ndarray], np.ndarray]
+"""Frontier-ranking hook: (N, 2) points in the agent's frame (its GPS x, y) -> (N,) metres
+still to go from each (inf: no way on). Only privileged variants take one."""
 
 
 def _explore(action: Action, reason: Reason) -> Decision:
@@ -73,6 +81,10 @@ class FrontierExploration(ExplorationStrategy):
 
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         """Set each frontier's `value` (higher = more promising); default: all equal."""
+
+    def choose(self, frontiers: list[Frontier]) -> Frontier | None:
+        """SelectExplorationWaypoint over the ranked frontiers (tie margin, hysteresis)."""
+        return select_waypoint(frontiers, self.state.navigator.waypoint, self.state.config)
 
     def act(self, gps: np.ndarray, heading: float, blocked: bool) -> Decision:
         st = self.state
@@ -113,7 +125,7 @@ class FrontierExploration(ExplorationStrategy):
         ]
         self.rank(frontiers, grid)
         nav.num_frontiers = len(frontiers)
-        chosen = select_waypoint(frontiers, nav.waypoint, cfg)
+        chosen = self.choose(frontiers)
         if chosen is None:
             nav.waypoint, nav.waypoint_value, nav.path = None, None, None
             if cfg.patrol_when_explored and nav.blacklist_cleared:
@@ -382,6 +394,27 @@ class ValueMapFrontier(FrontierExploration):
             f.value = query_value_map(f, vals, r)
 
 
+class OracleRankedFrontier(FrontierExploration):
+    """Privileged ceiling: the frontier minimising the path to it on the agent's map plus the
+    injected cost from it to the goal (the true geodesic, from the bench). Everything else,
+    perception, leads and goal approach included, is the frontier agent's."""
+
+    def __init__(self, state: EpisodeState, cost: FrontierCost) -> None:
+        super().__init__(state)
+        self.cost = cost
+
+    def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
+        if not frontiers:
+            return
+        to_goal = np.asarray(self.cost(np.array([f.xy for f in frontiers], np.float64)), float)
+        for f, rest in zip(frontiers, to_goal, strict=True):
+            f.value = -(f.distance + float(rest))  # higher = shorter total
+
+    def choose(self, frontiers: list[Frontier]) -> Frontier | None:
+        """The shortest total (nearest on ties): no tie margin, no hysteresis."""
+        return max(frontiers, key=lambda f: (f.value, -f.distance), default=None)
+
+
 class RandomWalk(ExplorationStrategy):
     """Random walk with collision avoidance on the agent's own map."""
 
@@ -408,15 +441,26 @@ STRATEGIES: dict[str, type[ExplorationStrategy]] = {
     "full": ValueMapFrontier,
     "frontier": NearestFrontier,
     "random": RandomWalk,
+    "oracle_ranked": OracleRankedFrontier,
 }
 """The exploration strategy of each `AgentConfig.variant`."""
 
 
-def make_strategy(variant: str, state: EpisodeState) -> ExplorationStrategy:
-    """The strategy object of a variant (a ValueError names the known ones)."""
+def make_strategy(
+    variant: str, state: EpisodeState, frontier_cost: FrontierCost | None = None
+) -> ExplorationStrategy:
+    """The strategy object of a variant (a ValueError names the known ones); the privileged
+    `oracle_ranked` needs the caller's `frontier_cost`."""
     try:
         cls = STRATEGIES[variant]
     except KeyError:
         known = ", ".join(sorted(STRATEGIES))
         raise AgentConfigError(f"unknown agent variant {variant!r} (known: {known})") from None
+    if cls is OracleRankedFrontier:
+        if frontier_cost is None:
+            raise AgentConfigError(
+                f"agent variant {variant!r} is privileged: it needs a frontier_cost from the "
+                "bench (objnav-bench run --agent oracle_ranked)"
+            )
+        return cls(state, frontier_cost)
     return cls(state)

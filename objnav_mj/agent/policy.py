@@ -17,7 +17,7 @@ import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.detector import DetectionInfo, Detector, describe
-from objnav_mj.agent.exploration import TURNS, make_strategy
+from objnav_mj.agent.exploration import TURNS, FrontierCost, make_strategy
 from objnav_mj.agent.goal_approach import GoalApproach
 from objnav_mj.agent.goal_memory import GoalMemory
 from objnav_mj.agent.mapping import ObstacleMap
@@ -42,10 +42,17 @@ CONTEXT_HALF_M: float = AgentConfig.model_fields["context_half_m"].default
 class Agent:
     """One ObjectNav agent; `reset` per episode, then `act` per observation."""
 
-    def __init__(self, config: AgentConfig, client: VLMClient | None, detector: Detector) -> None:
+    def __init__(
+        self,
+        config: AgentConfig,
+        client: VLMClient | None,
+        detector: Detector,
+        frontier_cost: FrontierCost | None = None,
+    ) -> None:
         self.config = config
         self.client = client
         self.detector = detector
+        self.frontier_cost = frontier_cost  # privileged variants only (exploration.py)
         self.step_records: list[StepRecord] = []
         self.compute_ms: list[float] = []  # wall clock, VLM call excluded
         self.cpu_ms: list[float] = []  # process CPU time, VLM call excluded
@@ -78,7 +85,7 @@ class Agent:
         )
         self.machine = ModeMachine(
             self.state,
-            make_strategy(cfg.variant, self.state),
+            make_strategy(cfg.variant, self.state, self.frontier_cost),
             GoalApproach(self.state),
             needs_vlm=self.client is not None and cfg.goal_require_vlm,
         )

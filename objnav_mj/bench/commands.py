@@ -16,6 +16,8 @@ from objnav_mj.cli_support import fail, one_line
 from objnav_mj.errors import ObjnavError
 from objnav_mj.variants import AGENT_CHOICES, VLM_BACKENDS, lookup_agent
 
+PRIVILEGED_TITLE = ", privileged: its agent reads ground truth (a ceiling, not an agent)"
+"""Added to the title of a privileged run's report."""
 TIMESTAMP_HELP = "With --html: the writing time in the page's footer (else byte-reproducible)."
 
 
@@ -200,7 +202,7 @@ def report(run_dir: Path, out: Path | None, html: bool, timestamp: bool) -> None
     """Summary tables of one run (Markdown, CSV, LaTeX); prints the Markdown."""
     from objnav_mj.bench.records import read_records
     from objnav_mj.bench.report import run_tables, write_tables
-    from objnav_mj.bench.rundir import read_config_document
+    from objnav_mj.bench.rundir import is_privileged, read_config_document
 
     try:
         doc = read_config_document(run_dir)
@@ -213,7 +215,7 @@ def report(run_dir: Path, out: Path | None, html: bool, timestamp: bool) -> None
     cfg = doc["config"]
     title = (
         f"{cfg.get('name') or Path(run_dir).name} on {_episode_set(doc)} ({len(records)} episodes)"
-    )
+    ) + (PRIVILEGED_TITLE if is_privileged(doc) else "")
     out_dir = out or Path(run_dir) / "report"
     md = write_tables(tables, out_dir, title)
     click.echo(md.read_text())
@@ -228,7 +230,7 @@ def report(run_dir: Path, out: Path | None, html: bool, timestamp: bool) -> None
 def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
     from objnav_mj.bench.records import read_records
     from objnav_mj.bench.report import RunResult
-    from objnav_mj.bench.rundir import read_config_document
+    from objnav_mj.bench.rundir import is_privileged, read_config_document
 
     names = [s.strip() for s in labels.split(",")] if labels else []
     if names and len(names) != len(run_dirs):
@@ -239,7 +241,7 @@ def _load_runs(run_dirs: tuple[Path, ...], labels: str | None) -> list[Any]:
     for k, d in enumerate(run_dirs):
         doc = read_config_document(d)
         label = names[k] if names else (doc["config"].get("name") or Path(d).name)
-        runs.append(RunResult(label, read_records(d)))
+        runs.append(RunResult(label, read_records(d), is_privileged(doc)))
         data = doc.get("data", {})
         key = data.get("episodes_sha256")
         episode_sets.setdefault(key, []).append(f"{label} ({data.get('episodes_file')})")

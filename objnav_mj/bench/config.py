@@ -29,7 +29,7 @@ from objnav_mj.agent.config import AgentConfig
 from objnav_mj.bench.failures import FailureConfig
 from objnav_mj.errors import ObjnavError, format_validation_error, short_repr
 from objnav_mj.sim.config import SimConfig
-from objnav_mj.variants import AGENT_VARIANTS
+from objnav_mj.variants import AGENT_VARIANTS, VLM_BACKENDS
 from objnav_mj.vlm.config import VLMConfig
 
 Executor = Literal["process", "ray"]
@@ -125,6 +125,16 @@ class RunConfig(BaseModel):
         if self.oracle or self.agent_factory:
             return False
         return AGENT_VARIANTS[self.agent.variant].uses_vlm
+
+    @property
+    def privileged(self) -> bool:
+        """Whether the agent's decisions read ground truth (a privileged variant, or a VLM
+        backend that answers from it): a ceiling, which tables set apart from agents."""
+        if self.oracle or self.agent_factory:
+            return False
+        return AGENT_VARIANTS[self.agent.variant].privileged or (
+            self.uses_vlm and VLM_BACKENDS[self.vlm.backend].privileged
+        )
 
 
 def episodes_label(episodes_path: str | Path) -> str:

@@ -166,11 +166,22 @@ class EpisodeWorker:
         self._shared_backend: Any = None
         self._custom_agent: Any = None  # a custom agent lives as long as its worker
 
+    def _truth(self) -> Any:  # noqa: ANN401 - EpisodeTruth
+        """Ground truth of the env's running episode, for the privileged ceilings only."""
+        from objnav_mj.sim.ground_truth import EpisodeTruth
+
+        return EpisodeTruth(self.env)
+
     def _make_vlm(self, seed: int) -> Any:  # noqa: ANN401 - VLMBackend
-        """A backend for this episode: cheap offline ones fresh (seeded), servers/models shared."""
+        """A backend for this episode: cheap offline ones fresh (seeded), servers/models shared;
+        a privileged one gets the episode's ground truth from here."""
+        from objnav_mj.variants import VLM_BACKENDS, load_factory
         from objnav_mj.vlm import make_backend
 
         cfg = self.config.vlm
+        entry = VLM_BACKENDS[cfg.backend]
+        if entry.privileged:
+            return load_factory(entry.builder)(cfg.model_copy(update={"seed": seed}), self._truth())
         if cfg.backend in ("openai", "hf"):
             if self._shared_backend is None:
                 self._shared_backend = make_backend(cfg)
@@ -192,9 +203,12 @@ class EpisodeWorker:
 
             return OracleAgent(self.env)
         from objnav_mj.agent import make_agent
+        from objnav_mj.variants import AGENT_VARIANTS
 
         vlm = self._make_vlm(seed) if self.config.uses_vlm else None
-        return make_agent(self.config.agent, vlm)
+        privileged = AGENT_VARIANTS[self.config.agent.variant].privileged
+        cost = self._truth().goal_cost if privileged else None
+        return make_agent(self.config.agent, vlm, frontier_cost=cost)
 
     def run(self, episode: Any) -> dict[str, Any]:  # noqa: ANN401 - Episode or its dict
         """Run one episode to the end; write its step file; return its record."""

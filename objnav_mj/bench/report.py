@@ -119,21 +119,38 @@ def run_tables(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
 
 @dataclass
 class RunResult:
-    """One run's label and records, for comparison tables."""
+    """One run's label and records, for comparison tables; `privileged`: its agent read
+    ground truth (a ceiling, not an agent)."""
 
     label: str
     records: list[dict[str, Any]]
+    privileged: bool = False
+
+
+KIND_COLUMN = "kind"
+"""Column saying `agent` or `privileged`, present only in tables with a privileged run."""
+PRIVILEGED = "privileged"
+
+
+def _kind(run: RunResult) -> str:
+    return PRIVILEGED if run.privileged else "agent"
 
 
 def compare_table(runs: Sequence[RunResult]) -> pd.DataFrame:
-    """One row per run: N, SR and SPL in percent with their 95% intervals."""
+    """One row per run: N, SR and SPL in percent with their 95% intervals. With privileged
+    runs among them, agents come first, then the privileged ones, and a `kind` column says
+    which is which (best values are marked among the agents only)."""
+    marked = any(r.privileged for r in runs)
     rows = []
-    for run in runs:
+    for run in sorted(runs, key=lambda r: r.privileged):  # stable: agents first
+        head: dict[str, Any] = {"run": run.label}
+        if marked:
+            head[KIND_COLUMN] = _kind(run)
         df = records_frame(run.records)
         if df.empty:
-            rows.append({"run": run.label, "N": 0})
+            rows.append({**head, "N": 0})
             continue
-        rows.append({"run": run.label, **_summary_row(df, comparison=True)})
+        rows.append({**head, **_summary_row(df, comparison=True)})
     return pd.DataFrame(rows)
 
 
@@ -148,7 +165,10 @@ def paired_table(runs: Sequence[RunResult]) -> pd.DataFrame:
     for run in runs[1:]:
         other = {r["episode_id"]: r for r in run.records}
         common = sorted(set(base) & set(other))
-        row: dict[str, Any] = {"run": first.label, "vs": run.label, "N": len(common)}
+        row: dict[str, Any] = {"run": first.label, "vs": run.label}
+        if any(r.privileged for r in runs):
+            row[KIND_COLUMN] = f"{_kind(first)} - {_kind(run)}"
+        row["N"] = len(common)
         for metric, column in (("spl", "SPL_diff"), ("success", "SR_diff")):
             a = [float(base[e][metric]) for e in common]
             b = [float(other[e][metric]) for e in common]
@@ -197,10 +217,13 @@ def display_columns(df: pd.DataFrame, mark_best: bool) -> list[DisplayColumn]:
     X_lo / X_hi merged into an 'X 95% CI' column, small costs and fractions with three decimals,
     differences signed, and (with `mark_best`, for more than one row) the best SR / SPL marked."""
     best: dict[str, float] = {}
-    if mark_best and len(df) > 1:
+    eligible = (
+        (df[KIND_COLUMN] != PRIVILEGED).to_numpy() if KIND_COLUMN in df else np.ones(len(df), bool)
+    )  # a privileged ceiling is never "the best agent"
+    if mark_best and eligible.sum() > 1:
         for col in BEST_COLUMNS:
             if col in df:
-                best[col] = float(pd.to_numeric(df[col], errors="coerce").max())
+                best[col] = float(pd.to_numeric(df[col][eligible], errors="coerce").max())
     out = []
     for col in df.columns:
         if col.endswith("_lo") or col.endswith("_hi"):
@@ -208,7 +231,10 @@ def display_columns(df: pd.DataFrame, mark_best: bool) -> list[DisplayColumn]:
         precise = col.endswith(("_s", "_rate")) or "per_" in col  # small costs and fractions
         signed = col.endswith(DIFF_SUFFIX)  # a difference: +1.4, interval -2.9 to +6.8
         values = list(df[col])
-        marks = [col in best and bool(np.isclose(float(v), best[col])) for v in values]
+        marks = [
+            col in best and bool(ok) and bool(np.isclose(float(v), best[col]))
+            for v, ok in zip(values, eligible, strict=True)
+        ]
         text = [isinstance(v, str) for v in values]
         cells = [_signed(v) if signed else _fmt(v, 3 if precise else 1) for v in values]
         out.append(DisplayColumn(col, cells, marks, any(text)))

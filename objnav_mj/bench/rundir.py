@@ -39,6 +39,8 @@ from objnav_mj.errors import ObjnavError, format_validation_error
 log = logging.getLogger(__name__)
 
 CONFIG_FILE = "config.yaml"
+PRIVILEGED_KEY = "privileged"
+"""Top-level key of config.yaml, true for a run whose agent read ground truth."""
 LOCK_FILE = ".lock"
 _IGNORED_IN_EMPTY = frozenset({".gitkeep", LOCK_FILE})
 _HELD: dict[Path, int] = {}
@@ -147,13 +149,21 @@ def config_document(
     detector = detector_sha256(config)
     if detector is not None:
         data["detector_sha256"] = detector
-    return {
+    doc = {
         "config": resolved_dict(config),
         "sensors": config.sim.agent_sensors(),
         "data": data,
         "software": software_versions(),
         "created_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
     }
+    if config.privileged:  # only then: the documents of agents stay as they were
+        doc[PRIVILEGED_KEY] = True
+    return doc
+
+
+def is_privileged(doc: dict[str, Any]) -> bool:
+    """Whether a run's config.yaml marks it privileged (its agent read ground truth)."""
+    return bool(doc.get(PRIVILEGED_KEY, False))
 
 
 def read_config_document(run_dir: Path) -> dict[str, Any]:

@@ -322,6 +322,14 @@ class ObjectNavEnv(gym.Env):
     def _distance_to_goal(self) -> float:
         return self.world.geodesic(self._goal_field, self.position, self.z)
 
+    @property
+    def goal_field(self) -> np.ndarray:
+        """Geodesic field (storeys, rows, cols) to this episode's goal view points (privileged:
+        for oracles and failure tags)."""
+        if self._goal_field is None:
+            raise RuntimeError("no episode started: call reset first")
+        return self._goal_field
+
     def _distance_to_view_point(self) -> float:
         return self._goal_tree.distance(self.position, self.z)
 

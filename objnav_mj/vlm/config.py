@@ -49,5 +49,9 @@ class VLMConfig(BaseModel):
     prior_score_noise: float = Field(0.05, ge=0, le=1)
     prior_format_error: float = Field(0.02, ge=0, le=1)
     prior_table: Path | None = None
+    # privileged oracle backends (oracle, oracle_rooms): a quality dial, 0 = pure oracle
+    oracle_noise: float = Field(
+        0.0, ge=0, le=1, description="mix of seeded uniform noise into the oracle's scores"
+    )
     # replay
     replay_log: Path | None = None

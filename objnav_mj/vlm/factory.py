@@ -17,6 +17,11 @@ def make_backend(config: VLMConfig) -> VLMBackend:
     entry = VLM_BACKENDS.get(config.backend)
     if entry is None:
         raise VLMError(f"vlm.backend {config.backend!r} unknown (known: {', '.join(VLM_BACKENDS)})")
+    if entry.privileged:
+        raise VLMError(
+            f"vlm.backend {config.backend!r} is privileged (it answers from the episode's ground "
+            "truth): only objnav-bench run builds it, for the episode it runs"
+        )
     return load_factory(entry.builder)(config)
 
 

@@ -98,8 +98,11 @@ def _config_items(doc: dict[str, Any], run_dir: Path) -> list[tuple[str, Any]]:
     cfg = doc.get("config", {})
     agent = "oracle" if cfg.get("oracle") else cfg.get("agent", {}).get("variant", "?")
     asks_vlm = agent in AGENT_VARIANTS and AGENT_VARIANTS[agent].uses_vlm
+    from objnav_mj.bench.rundir import is_privileged
+
     sw = doc.get("software", {})
-    return [
+    marked = [("privileged", "yes: the agent reads ground truth")] if is_privileged(doc) else []
+    return marked + [
         ("run directory", str(run_dir)),
         ("split", cfg.get("split")),
         ("agent", agent),
@@ -140,7 +143,7 @@ def write_run_html(
     """Write the run's HTML page at out_path (charts next to it in <stem>_files/)."""
     from objnav_mj.bench.records import read_records
     from objnav_mj.bench.report import run_tables
-    from objnav_mj.bench.rundir import read_config_document
+    from objnav_mj.bench.rundir import is_privileged, read_config_document
     from objnav_mj.bench.viz.charts import failure_chart, sr_spl_chart
 
     run_dir, out_path = Path(run_dir), Path(out_path)
@@ -163,7 +166,8 @@ def write_run_html(
         "run.html.j2",
         out_path,
         timestamp,
-        title=f"{cfg.get('name') or run_dir.name}: {n} episodes of {cfg.get('split')}",
+        title=f"{cfg.get('name') or run_dir.name}: {n} episodes of {cfg.get('split')}"
+        + (" (privileged)" if is_privileged(doc) else ""),
         sr=float(overall["SR"]),
         spl=float(overall["SPL"]),
         succeeded=k,
@@ -252,7 +256,7 @@ def write_compare_html(
     """Write the comparison page of several runs at out_path (charts in <stem>_files/)."""
     from objnav_mj.bench.records import read_records
     from objnav_mj.bench.report import RunResult, compare_table
-    from objnav_mj.bench.rundir import read_config_document
+    from objnav_mj.bench.rundir import is_privileged, read_config_document
 
     run_dirs = [Path(d) for d in run_dirs]
     if not run_dirs:
@@ -264,14 +268,18 @@ def write_compare_html(
     names = list(labels) if labels else [
         read_config_document(d).get("config", {}).get("name") or d.name for d in run_dirs
     ]  # fmt: skip
-    runs = [RunResult(name, read_records(d)) for name, d in zip(names, run_dirs, strict=True)]
+    marks = [is_privileged(read_config_document(d)) for d in run_dirs]
+    runs = [
+        RunResult(name, read_records(d), mark)
+        for name, d, mark in zip(names, run_dirs, marks, strict=True)
+    ]
     table = compare_table(runs)
     run_rows = []
-    for name, d in zip(names, run_dirs, strict=True):
+    for name, d, mark in zip(names, run_dirs, marks, strict=True):
         page = d / "report" / PAGE_FILE
         run_rows.append(
             {
-                "name": name,
+                "name": f"{name} (privileged)" if mark else name,
                 "directory": str(d),
                 "page": _href(page, page_dir) if page.exists() else None,
             }
