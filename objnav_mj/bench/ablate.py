@@ -32,14 +32,31 @@ class PresetTable(BaseModel):
     rows: dict[str, str]
 
 
+class PresetPlot(BaseModel):
+    """One PNG: SPL of the `curve` runs against the value of config key `x` in each, the
+    `lines` runs as horizontal lines (labels: the table rows' when they have one)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    file: str
+    title: str = ""
+    x: str
+    x_label: str = ""
+    curve: list[str]
+    lines: list[str] = Field(default_factory=list)
+
+
 class Preset(BaseModel):
-    """Runs (name -> config file, relative to configs/ or the preset's folder) and tables."""
+    """Runs (name -> config file, relative to configs/ or the preset's folder), per-run
+    key=value overrides (between the command's flags and its own overrides), tables, plots."""
 
     model_config = ConfigDict(extra="forbid")
 
     description: str = ""
     runs: dict[str, str]
+    overrides: dict[str, list[str]] = Field(default_factory=dict)
     tables: dict[str, PresetTable] = Field(default_factory=dict)
+    plots: list[PresetPlot] = Field(default_factory=list)
     source: Path | None = None
 
 
@@ -68,10 +85,12 @@ def load_preset(name_or_path: str) -> Preset:
         preset = Preset.model_validate(raw)
     except ValidationError as exc:
         raise ConfigError(format_validation_error(exc, f"{path}: ", "config key")) from None
-    for table_name, table in preset.tables.items():
-        for run in table.rows:
-            if run not in preset.runs:
-                raise ConfigError(f"{path}: table {table_name!r} uses unknown run {run!r}")
+    uses = [(f"table {t!r}", run) for t, table in preset.tables.items() for run in table.rows]
+    uses += [("overrides", run) for run in preset.overrides]
+    uses += [(f"plot {p.file!r}", run) for p in preset.plots for run in [*p.curve, *p.lines]]
+    for where, run in uses:
+        if run not in preset.runs:
+            raise ConfigError(f"{path}: {where} uses unknown run {run!r}")
     preset.source = path
     return preset
 
@@ -93,7 +112,7 @@ def resolve_runs(
     out: dict[str, RunConfig] = {}
     for name in names:
         file = _config_path(preset.runs[name], preset.source)
-        cfg = build_run_config(file, flags, overrides)
+        cfg = build_run_config(file, flags, [*preset.overrides.get(name, []), *overrides])
         out[name] = cfg.model_copy(update={"name": name})
     return out
 
@@ -138,11 +157,14 @@ def run_preset(
                 f"{name!r}); the finished runs used the old version"
             )
         run_benchmark(cfg, Path(out_dir) / name, progress=progress)
-    results = {name: RunResult(name, read_records(Path(out_dir) / name)) for name in configs}
+    results = {
+        name: RunResult(name, read_records(Path(out_dir) / name), cfg.privileged)
+        for name, cfg in configs.items()
+    }
     tables = {}
     for table_name, table in preset.tables.items():
         rows = [
-            RunResult(label, results[run].records)
+            RunResult(label, results[run].records, results[run].privileged)
             for run, label in table.rows.items()
             if run in results
         ]
@@ -151,4 +173,52 @@ def run_preset(
     if not tables:
         tables["runs"] = compare_table(list(results.values()))
     md = write_tables(tables, Path(out_dir), f"ablation preset {preset.source.stem}", bold=True)
+    for plot in preset.plots:
+        write_plot(plot, preset, configs, results, Path(out_dir))
     return md
+
+
+def config_value(config: RunConfig, dotted: str) -> Any:  # noqa: ANN401 - any config value
+    """The value of a dotted key (e.g. vlm.oracle_noise) in a resolved configuration."""
+    node: Any = config.model_dump()
+    for part in dotted.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise ConfigError(f"plot key {dotted!r}: no field {part!r} in the run configuration")
+        node = node[part]
+    return node
+
+
+def write_plot(
+    plot: PresetPlot,
+    preset: Preset,
+    configs: dict[str, RunConfig],
+    results: dict[str, Any],
+    out_dir: Path,
+) -> Path | None:
+    """Draw one preset plot from the runs that ran (None when no curve run did)."""
+    import pandas as pd
+
+    from objnav_mj.bench.report import compare_table
+    from objnav_mj.bench.viz.charts import quality_curve_chart
+
+    labels = {run: label for t in preset.tables.values() for run, label in t.rows.items()}
+    curve = [r for r in plot.curve if r in results and results[r].records]
+    if not curve:
+        return None
+    table = compare_table([results[r] for r in curve])  # rows may be reordered: by "run"
+    table["x"] = [float(config_value(configs[r], plot.x)) for r in table["run"]]
+    lines = [r for r in plot.lines if r in results and results[r].records]
+    spl = {}
+    if lines:
+        line_table = compare_table([results[r] for r in lines])
+        spl = dict(zip(line_table["run"], line_table["SPL"], strict=True))
+    line_df = pd.DataFrame(
+        {"label": [labels.get(r, r) for r in lines], "SPL": [spl[r] for r in lines]}
+    )
+    return quality_curve_chart(
+        table.sort_values("x"),
+        line_df,
+        plot.x_label or plot.x,
+        plot.title or f"SPL against {plot.x}",
+        out_dir / plot.file,
+    )

@@ -103,3 +103,30 @@ def grouped_runs_chart(
     ax.legend(fontsize=8)
     ax.grid(axis="y", alpha=0.3)
     return _save(fig, path)
+
+
+def quality_curve_chart(
+    curve: Any,  # noqa: ANN401 - DataFrame: x, SPL, SPL_lo, SPL_hi, one row per point
+    lines: Any,  # noqa: ANN401 - DataFrame: label, SPL, one row per horizontal line
+    x_label: str,
+    title: str,
+    path: Path,
+) -> Path:
+    """SPL (with its 95% CI) against a scorer-quality dial, reference runs as horizontal lines:
+    where a scorer's SPL sits between no information and a privileged ceiling."""
+    fig, ax = _figure(6, height=3.6)
+    x = curve["x"].to_numpy(float)
+    spl = curve["SPL"].to_numpy(float)
+    err = np.vstack([spl - curve["SPL_lo"].to_numpy(float), curve["SPL_hi"].to_numpy(float) - spl])
+    ax.errorbar(x, spl, yerr=err, marker="o", capsize=3, color=SPL_COLOUR, label="SPL")
+    styles = ("--", ":", "-.", (0, (5, 1)))
+    for k, (label, value) in enumerate(zip(lines["label"], lines["SPL"], strict=True)):
+        ax.axhline(float(value), ls=styles[k % len(styles)], color="0.3", lw=1.2,
+                   label=f"{label} ({float(value):.1f})")  # fmt: skip
+    ax.set_xlabel(x_label)
+    ax.set_ylabel("SPL (%)")
+    ax.set_ylim(0, 105)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, path)

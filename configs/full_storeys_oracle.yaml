@@ -1,0 +1,10 @@
+# Privileged: the full_storeys agent asking the `oracle` backend, which scores each image region
+# by the true geodesic progress towards the goal (vlm.oracle_noise mixes in seeded noise). The
+# scores go through the parser, the value map and the frontier selection like a real VLM's.
+sim:
+  gps_dimensionality: 3
+agent:
+  variant: full
+  storey_awareness: true
+vlm:
+  backend: oracle
