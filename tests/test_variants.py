@@ -43,7 +43,8 @@ def test_make_backend_builds_the_offline_ones():
 
 def test_cli_help_and_errors_list_the_tables():
     res = CliRunner().invoke(main, ["run", "--help"])
-    assert " | ".join(AGENT_CHOICES) in res.output and " | ".join(VLM_BACKENDS) in res.output
+    text = " ".join(res.output.split())  # click wraps the help text
+    assert " | ".join(AGENT_CHOICES) in text and " | ".join(VLM_BACKENDS) in text
     res = CliRunner().invoke(main, ["run", "--agent", "nope"])
     assert res.exit_code == 2 and ", ".join(AGENT_CHOICES) in res.output
     res = CliRunner().invoke(main, ["run", "--vlm", "nope"])
