@@ -37,7 +37,14 @@ from objnav_mj.vlm.base import PerceptionContext, VLMError, VLMRequest
 from objnav_mj.vlm.config import VLMConfig
 from objnav_mj.vlm.parser import parse_response
 
-ONE = ["split=mini", "max_episodes=1", "workers=1", "agent.detector=gt"]
+ONE = [
+    "split=mini",
+    "max_episodes=1",
+    "workers=1",
+    "agent.detector=gt",
+    "sim.width=320",
+    "sim.height=240",
+]
 
 
 def _run(out: Path, *overrides: str) -> Path:
@@ -191,6 +198,6 @@ def test_a_preset_plot_is_written(tmp_path: Path) -> None:
     )  # fmt: skip
     flags = {"split": "mini", "max_episodes": 1, "workers": 1}
     md = run_preset(load_preset(str(preset)), tmp_path / "out", flags, ["agent.detector=gt",
-                    "sim.max_steps=20"], progress=False)  # fmt: skip
+                    "sim.max_steps=20", "sim.width=320", "sim.height=240"], progress=False)  # fmt: skip
     assert (tmp_path / "out" / "q.png").stat().st_size > 1000
     assert "| privileged " in md.read_text()
