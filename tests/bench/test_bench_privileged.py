@@ -197,7 +197,7 @@ def test_a_preset_plot_is_written(tmp_path: Path) -> None:
         )
     )  # fmt: skip
     flags = {"split": "mini", "max_episodes": 1, "workers": 1}
-    md = run_preset(load_preset(str(preset)), tmp_path / "out", flags, ["agent.detector=gt",
-                    "sim.max_steps=20", "sim.width=320", "sim.height=240"], progress=False)  # fmt: skip
+    small = ["agent.detector=gt", "sim.max_steps=20", "sim.width=320", "sim.height=240"]
+    md = run_preset(load_preset(str(preset)), tmp_path / "out", flags, small, progress=False)
     assert (tmp_path / "out" / "q.png").stat().st_size > 1000
     assert "| privileged " in md.read_text()
