@@ -93,13 +93,12 @@ def _columns(df: Any, bold_best: bool = False) -> list[Any]:  # noqa: ANN401 - D
 
 
 def _config_items(doc: dict[str, Any], run_dir: Path) -> list[tuple[str, Any]]:
+    from objnav_mj.bench.rundir import is_privileged
     from objnav_mj.variants import AGENT_VARIANTS
 
     cfg = doc.get("config", {})
     agent = "oracle" if cfg.get("oracle") else cfg.get("agent", {}).get("variant", "?")
     asks_vlm = agent in AGENT_VARIANTS and AGENT_VARIANTS[agent].uses_vlm
-    from objnav_mj.bench.rundir import is_privileged
-
     sw = doc.get("software", {})
     marked = [("privileged", "yes: the agent reads ground truth")] if is_privileged(doc) else []
     return marked + [
