@@ -178,6 +178,7 @@ def run(
         f"{summary.run_dir}: {len(summary.records)}/{summary.total} episodes "
         f"({summary.ran} run now, {summary.skipped} resumed), "
         f"SR {100 * summary.success_rate:.1f}%, SPL {100 * summary.spl:.1f}%{parse}"
+        + (" (privileged: its agent reads ground truth)" if config.privileged else "")
     )
     for warning in summary.warnings():
         click.echo(f"warning: {warning}", err=True)
