@@ -34,5 +34,6 @@ plots:
     title: SPL against scorer quality
     x: vlm.oracle_noise
     x_label: "vlm.oracle_noise (0: true geodesic progress, 1: noise only)"
+    curve_label: Full framework, --vlm oracle (SPL, 95% CI)
     curve: [oracle_noise_0, oracle_noise_25, oracle_noise_50, oracle_noise_75, oracle_noise_100]
     lines: [frontier_storeys, oracle_ranked]

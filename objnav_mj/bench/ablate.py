@@ -43,6 +43,7 @@ class PresetPlot(BaseModel):
     x: str
     x_label: str = ""
     curve: list[str]
+    curve_label: str = "SPL"
     lines: list[str] = Field(default_factory=list)
 
 
@@ -218,6 +219,7 @@ def write_plot(
     return quality_curve_chart(
         table.sort_values("x"),
         line_df,
+        plot.curve_label,
         plot.x_label or plot.x,
         plot.title or f"SPL against {plot.x}",
         out_dir / plot.file,

@@ -108,6 +108,7 @@ def grouped_runs_chart(
 def quality_curve_chart(
     curve: Any,  # noqa: ANN401 - DataFrame: x, SPL, SPL_lo, SPL_hi, one row per point
     lines: Any,  # noqa: ANN401 - DataFrame: label, SPL, one row per horizontal line
+    curve_label: str,
     x_label: str,
     title: str,
     path: Path,
@@ -118,7 +119,8 @@ def quality_curve_chart(
     x = curve["x"].to_numpy(float)
     spl = curve["SPL"].to_numpy(float)
     err = np.vstack([spl - curve["SPL_lo"].to_numpy(float), curve["SPL_hi"].to_numpy(float) - spl])
-    ax.errorbar(x, spl, yerr=err, marker="o", capsize=3, color=SPL_COLOUR, label="SPL")
+    ax.errorbar(x, spl, yerr=err, marker="o", capsize=3, color=SPL_COLOUR,
+                label=curve_label)  # fmt: skip
     styles = ("--", ":", "-.", (0, (5, 1)))
     for k, (label, value) in enumerate(zip(lines["label"], lines["SPL"], strict=True)):
         ax.axhline(float(value), ls=styles[k % len(styles)], color="0.3", lw=1.2,
