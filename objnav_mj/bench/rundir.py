@@ -47,6 +47,8 @@ from objnav_mj.safe_io import file_kind, lstat_kind, open_regular
 log = logging.getLogger(__name__)
 
 CONFIG_FILE = "config.yaml"
+PRIVILEGED_KEY = "privileged"
+"""Top-level key of config.yaml, true for a run whose agent read ground truth."""
 LOCK_FILE = ".lock"
 REPORT_DIR = "report"
 VIZ_DIR = "viz"
@@ -236,13 +238,21 @@ def config_document(
     source = agent_source(config)
     if source is not None:
         data["agent_source"] = source
-    return {
+    doc = {
         "config": resolved_dict(config),
         "sensors": config.sim.agent_sensors(),
         "data": data,
         "software": software_versions(scene_generator),
         "created_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
     }
+    if config.privileged:  # only then: the documents of agents stay as they were
+        doc[PRIVILEGED_KEY] = True
+    return doc
+
+
+def is_privileged(doc: dict[str, Any]) -> bool:
+    """Whether a run's config.yaml marks it privileged (its agent read ground truth)."""
+    return bool(doc.get(PRIVILEGED_KEY, False))
 
 
 _MAX_SCAN_DEPTH = 2
