@@ -43,7 +43,7 @@ class BoundedLoader(yaml.SafeLoader):
 BoundedLoader.add_constructor("tag:yaml.org,2002:int", BoundedLoader.construct_decimal_int)
 
 
-class _TooDeep(ObjnavError):
+class _TooDeep(ObjnavError, ValueError):
     """Raised inside the node count when the document nests past MAX_YAML_DEPTH."""
 
 
