@@ -13,12 +13,12 @@ from objnav_mj.bench import agent_api, api, runner
 from objnav_mj.bench.agent_api import EpisodeStart
 from objnav_mj.types import CameraIntrinsics, Observation
 
-DOCS = Path(__file__).resolve().parents[2] / "docs" / "benchmark.md"
+DOCS = Path(__file__).resolve().parents[2] / "docs" / "custom-agents.md"
 
 
 def _custom_agents_section() -> str:
     text = DOCS.read_text()
-    return text[text.index("### Custom agents") : text.index("### Episode files")]
+    return text[text.index("## Custom agents") : text.index("## Episode files")]
 
 
 @pytest.mark.parametrize("cls", [EpisodeStart, Observation, CameraIntrinsics])
