@@ -1,13 +1,13 @@
-"""Per-step cost of the agent's own work (mapping, detector, value map, frontiers, planning).
+"""Per-step cost of the agent's own work (detector, mapping, scorer exchange, planning).
 
-Rendering and the VLM call are excluded: the agent times itself (`StepRecord.compute_ms`
-subtracts the VLM call). The goal is set to a category that is not in the house, so the agent
-explores (and, once everything is seen, patrols) for the whole episode and the map keeps
-growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all episodes.
-The figures are printed with the detector and, once more, without its share (`detector_ms`:
-with the default learned detector that is the network, which has its own budget); with the
-learned detector the network's own call (onnxruntime `session.run`) is timed apart too, so the
-detector's share splits into the network and the rest (resizing, regions, masks, describing).
+Rendering is excluded: the agent times itself in parts (`Agent.last_timing`, wall clock; the
+same parts as the runs' step timing table: detector network, detector rest, mapping and value
+map, scorer exchange, planner and policy). The goal is set to a category that is not in the
+house, so the agent explores (and, once everything is seen, patrols) for the whole episode and
+the map keeps growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all
+episodes. The figures are printed for the whole `act` and without the detector's network
+(the learned detector's onnxruntime call, which has its own budget), the last line against the
+targets: all but the network at most 5 ms median, step 450 at most 1.3x step 50.
 
     taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val_v1.json.gz \
         --scenes-root scenes -n 3
@@ -26,7 +26,6 @@ import math
 import os
 import time
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 import yaml
@@ -34,6 +33,7 @@ import yaml
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 from objnav_mj.agent import Agent, AgentConfig, make_agent  # noqa: E402
+from objnav_mj.agent.records import AGENT_TIMING_PARTS  # noqa: E402
 from objnav_mj.agent.synthetic import room_world  # noqa: E402
 from objnav_mj.types import Action, CameraIntrinsics  # noqa: E402
 from objnav_mj.vlm.config import VLMConfig  # noqa: E402
@@ -42,48 +42,19 @@ from objnav_mj.vlm.factory import make_backend  # noqa: E402
 ABSENT = "absent_object"
 
 
-class TimedSession:
-    """Wraps an onnxruntime session: times each `run` (the learned detector's network)."""
-
-    def __init__(self, session: Any) -> None:  # an onnxruntime InferenceSession
-        self.session = session
-        self.ms = 0.0
-
-    def run(self, *args: Any, **kwargs: Any) -> Any:
-        """The wrapped call, timed (wall clock)."""
-        t = time.perf_counter()
-        out = self.session.run(*args, **kwargs)
-        self.ms += (time.perf_counter() - t) * 1e3
-        return out
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self.session, name)
-
-
-def time_network(agent: Agent) -> TimedSession | None:
-    """Put a TimedSession in the agent's learned detector; None for other detectors."""
-    detector = getattr(agent, "detector", None)
-    if detector is None or not hasattr(detector, "session"):
-        return None
-    detector.session = TimedSession(detector.session)
-    return detector.session
-
-
-def step_timing(agent: Agent, network: TimedSession | None) -> dict:
-    """This step's timings: the agent's own, without the detector's share (the network has its
-    own budget, issue 12's 20 ms a frame), and the network apart when it is timed."""
-    out = {"ms": agent.compute_ms[-1], "cpu": agent.cpu_ms[-1], **agent.last_timing}
-    detector_ms = out.get("detector_ms", 0.0)
-    out["without_detector_ms"] = out["ms"] - detector_ms
-    if network is not None:
-        out["network_ms"], network.ms = network.ms, 0.0
-        out["detector_rest_ms"] = detector_ms - out["network_ms"]
+def step_timing(agent: Agent) -> dict:
+    """This step's timings: the agent's parts (`Agent.last_timing`, wall clock, the scorer
+    exchange included), their sum (the whole `act`), the sum without the detector's network
+    (which has its own budget, issue 12's 20 ms a frame) and the process CPU time."""
+    parts = agent.last_timing
+    out = {f"{k}_ms": v for k, v in parts.items()}
+    out["act_ms"] = sum(parts.values())
+    out["without_network_ms"] = out["act_ms"] - parts["detector_network"]
+    out["cpu"] = agent.cpu_ms[-1]
     return out
 
 
-def run_env(
-    args: argparse.Namespace, agent: Agent, sim: dict, network: TimedSession | None
-) -> list[list[dict]]:
+def run_env(args: argparse.Namespace, agent: Agent, sim: dict) -> list[list[dict]]:
     """Episodes through the real env; returns per-episode lists of per-step timings."""
     from objnav_mj.episodes.schema import load_episodes
     from objnav_mj.sim.config import SimConfig
@@ -99,7 +70,7 @@ def run_env(
         steps, done = [], False
         while not done:
             action = agent.act(env.agent_observation(obs))
-            steps.append(step_timing(agent, network))
+            steps.append(step_timing(agent))
             obs, _, term, trunc, _ = env.step(int(action))
             done = term or trunc or action == Action.STOP
         out.append(steps)
@@ -108,9 +79,7 @@ def run_env(
     return out
 
 
-def run_synthetic(
-    args: argparse.Namespace, agent: Agent, network: TimedSession | None
-) -> list[list[dict]]:
+def run_synthetic(args: argparse.Namespace, agent: Agent) -> list[list[dict]]:
     """The two-room box world at 640x480 (slow to ray-cast, but needs no MuJoCo)."""
     intr = CameraIntrinsics(640, 480, math.radians(79.0), 0.5, 5.0)
     out = []
@@ -120,7 +89,7 @@ def run_synthetic(
         steps = []
         for _ in range(args.steps):
             action = agent.act(world.observe(ABSENT))
-            steps.append(step_timing(agent, network))
+            steps.append(step_timing(agent))
             if action == Action.STOP:
                 break
             world.step(action)
@@ -129,7 +98,7 @@ def run_synthetic(
     return out
 
 
-def window(runs: list[list[dict]], lo: int, hi: int, key: str = "ms") -> list[float]:
+def window(runs: list[list[dict]], lo: int, hi: int, key: str = "act_ms") -> list[float]:
     """Values of `key` at step indices lo..hi (1-based, inclusive) of every run."""
     return [s[key] for r in runs for s in r[lo - 1 : hi]]
 
@@ -153,34 +122,25 @@ def main() -> None:
     args.variant = cfg.variant
     vlm = make_backend(VLMConfig(backend="prior")) if cfg.variant == "full" else None
     agent = make_agent(cfg, vlm)
-    network = time_network(agent)
     t0 = time.perf_counter()
     if args.source == "env":
         if args.episodes is None or args.scenes_root is None:
             ap.error("--source env needs --episodes and --scenes-root")
-        runs = run_env(args, agent, sim, network)
+        runs = run_env(args, agent, sim)
     else:
-        runs = run_synthetic(args, agent, network)
+        runs = run_synthetic(args, agent)
     all_ms = window(runs, 1, 10**6)
     print(
         f"cpu affinity: {sorted(os.sched_getaffinity(0))}; variant {args.variant}; "
         f"config {args.config or '-'} (sim {sim or 'defaults'}); "
         f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
     )
-    for key in (
-        "map_ms",
-        "detector_ms",
-        "network_ms",
-        "detector_rest_ms",
-        "value_map_ms",
-        "policy_planning_ms",
-    ):
-        if all(key in s for r in runs for s in r):  # network_ms: learned detector only
-            print(f"  median {key:20s} {np.median(window(runs, 1, 10**6, key)):7.2f} ms")
+    for part in AGENT_TIMING_PARTS:
+        print(f"  median {part:20s} {np.median(window(runs, 1, 10**6, part + '_ms')):7.2f} ms")
     for key, label in (
-        ("ms", "wall clock"),
-        ("cpu", "process CPU time"),
-        ("without_detector_ms", "wall clock, without the detector"),
+        ("act_ms", "wall clock, the whole act"),
+        ("cpu", "process CPU time, the VLM call excluded"),
+        ("without_network_ms", "wall clock, all but the detector network"),
     ):
         v = window(runs, 1, 10**6, key)
         print(
@@ -196,6 +156,15 @@ def main() -> None:
             print(f"  ratio step450 / step50: {np.median(s450) / np.median(s50):.2f}")
         else:
             print("  no run reached step 441; no step-450 figure")
+    v = window(runs, 1, 10**6, "without_network_ms")
+    s50 = window(runs, 41, 60, "without_network_ms")
+    s450 = window(runs, 441, 460, "without_network_ms")
+    ratio = np.median(s450) / np.median(s50) if s50 and s450 else float("nan")
+    print(
+        f"targets (all but the network, wall clock): median {np.median(v):.2f} ms (<= 5 ms: "
+        f"{'met' if np.median(v) <= 5.0 else 'NOT met'}); step 450 / step 50 {ratio:.2f} "
+        f"(<= 1.3: {'met' if ratio <= 1.3 else 'NOT met'})"
+    )
 
 
 if __name__ == "__main__":

@@ -81,8 +81,10 @@ def compare_records(expected: Path, actual: Path) -> list[str]:
     problems = []
     for eid, w in want.items():
         g = got[eid]
-        if list(w) != list(g):
-            problems.append(f"{actual}: {eid}: field order {list(g)} != {list(w)}")
+        order_w = [k for k in w if k not in NONDETERMINISTIC_FIELDS]
+        order_g = [k for k in g if k not in NONDETERMINISTIC_FIELDS]
+        if order_w != order_g:  # a timing field added since the reference is not a difference
+            problems.append(f"{actual}: {eid}: field order {order_g} != {order_w}")
         for key in w:
             if key not in NONDETERMINISTIC_FIELDS and w[key] != g.get(key):
                 problems.append(f"{actual}: {eid}: {key} {g.get(key)!r} != {w[key]!r}")

@@ -26,7 +26,9 @@ class Detector(Protocol):
     """Observation -> detections (category, confidence, mask).
 
     A detector that never reads `obs.semantic` (an RGB-D model) sets `needs_semantic = False`
-    so the simulator skips the semantic pass (`objnav_mj.types.needs_semantic`).
+    so the simulator skips the semantic pass (`objnav_mj.types.needs_semantic`). One with a
+    network reports its last call's time as `last_network_ms` (the step timing's
+    `detector_network` part; a detector without it counts all its time as `detector_rest`).
     """
 
     def detect(self, obs: Observation, rng: np.random.Generator) -> list[Detection]:

@@ -14,6 +14,7 @@ thresholds and labels regions).
 from __future__ import annotations
 
 import json
+import time
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -134,6 +135,7 @@ class LearnedDetector:
             )
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph types
             raise LearnedDetectorError(f"{self.model_path}: cannot load ONNX model: {exc}") from exc
+        self.last_network_ms = 0.0  # the last frame's `session.run`, wall clock (step timing)
         names = sorted(i.name for i in self.session.get_inputs())
         if names != ["depth", "rgb"]:
             raise LearnedDetectorError(f"{self.model_path}: inputs {names}, want depth and rgb")
@@ -143,7 +145,9 @@ class LearnedDetector:
         the operating threshold."""
         c = self.card
         small_rgb, small_depth = prepare_frame(rgb, depth, c.input_width, c.input_height)
+        t0 = time.perf_counter()
         label, conf = self.session.run(None, {"rgb": small_rgb[None], "depth": small_depth[None]})
+        self.last_network_ms = (time.perf_counter() - t0) * 1e3
         return label[0], conf[0]
 
     def label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -136,13 +136,16 @@ class Agent:
         )
         t_map = time.perf_counter()
         dets = [describe(d, obs.depth) for d in self.detector.detect(obs, st.rng)]
+        network_ms = float(getattr(self.detector, "last_network_ms", 0.0))
         t_det = time.perf_counter()
         vlm_s, exchange_id, vlm_found, vlm_cpu = 0.0, None, None, 0.0
+        t_ask = t_det
         if self.client is not None and st.step % cfg.vlm_every_n_steps == 0:
             context = self._context(dets, gps, heading)
             tv, cv = time.perf_counter(), time.process_time()
             parsed, record = self.client.ask(obs.rgb, context)
-            vlm_s = time.perf_counter() - tv
+            t_ask = time.perf_counter()
+            vlm_s = t_ask - tv
             vlm_cpu += time.process_time() - cv
             exchange_id = record["exchange_id"]
             vlm_found = parsed.found
@@ -168,16 +171,17 @@ class Agent:
         ms = (t_end - t0 - vlm_s) * 1000.0
         self.compute_ms.append(ms)
         self.cpu_ms.append((time.process_time() - c0 - vlm_cpu) * 1000.0)
-        self.last_timing = {
-            "map_ms": (t_map - t0) * 1e3,
-            "detector_ms": (t_det - t_map) * 1e3,
-            "value_map_ms": (t_val - t_det - vlm_s) * 1e3,
-            "policy_planning_ms": (t_end - t_val) * 1e3,
-            "vlm_ms": vlm_s * 1e3,
-        }
         step_record = self._record(decision, gps, heading, dets, exchange_id, ms)
         step_record.storey = None if z is None else st.storey
         self.step_records.append(step_record)
+        t_done = time.perf_counter()
+        self.last_timing = {  # AGENT_TIMING_PARTS, ms; they add up to the whole call
+            "detector_network": network_ms,
+            "detector_rest": (t_det - t_map) * 1e3 - network_ms,
+            "mapping": ((t_map - t0) + (t_val - t_ask)) * 1e3,
+            "scorer": (t_ask - t_det) * 1e3,
+            "policy": (t_done - t_val) * 1e3,
+        }
         return decision.action
 
     def _change_storey(self, storey: int) -> None:

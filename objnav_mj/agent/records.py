@@ -4,6 +4,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+AGENT_TIMING_PARTS: tuple[str, ...] = (
+    "detector_network",
+    "detector_rest",
+    "mapping",
+    "scorer",
+    "policy",
+)
+"""The parts `Agent.last_timing` splits one `act` into (wall clock, ms): the detector's network
+(the learned detector's `session.run`; 0 for the others), the rest of the detector (resizing,
+regions, masks, `describe`), mapping and the value map's update, the scorer exchange (the
+context, the map crop and the VLM client's whole `ask`), and planner and policy (goal memory,
+modes, frontiers, planning, the step record). They add up to the whole call."""
+
 
 @dataclass
 class StepRecord:

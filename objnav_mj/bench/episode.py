@@ -20,6 +20,7 @@ from objnav_mj.bench.config import RunConfig
 from objnav_mj.bench.failures import GroundTruth, Trajectory, classify_failure
 from objnav_mj.bench.record_model import EpisodeRecord
 from objnav_mj.bench.records import write_step_file
+from objnav_mj.bench.step_timing import StepTimer, agent_parts
 from objnav_mj.seeding import stable_hash
 from objnav_mj.types import needs_semantic
 
@@ -212,14 +213,29 @@ class EpisodeWorker:
         agent.reset(first.objectgoal, first.intrinsics, first.camera_height, seed)
         infos = [_info_dict(info)]
         agent_obs = first
-        while True:
+        timer = StepTimer()
+        clock = time.perf_counter
+        t_loop = clock()
+        timer.outside_ms = (t_loop - t0) * 1e3
+        while True:  # each step timed in parts (step_timing.py): agent, simulator, runner
+            t_step = clock()
             action = agent.act(agent_obs)
+            t_act = clock()
             env.semantic_needed = needs_semantic(agent)
+            t_sim = clock()
             obs, _reward, terminated, truncated, info = env.step(int(action))
+            t_sim_end = clock()
             infos.append(_info_dict(info))
+            if not (terminated or truncated):
+                agent_obs = env.agent_observation(obs)
+            t_end = clock()
+            parts = agent_parts(agent, (t_act - t_step) * 1e3)
+            parts["sim"] = (t_sim_end - t_sim) * 1e3
+            parts["runner"] = ((t_sim - t_act) + (t_end - t_sim_end)) * 1e3
+            timer.add((t_end - t_step) * 1e3, parts)
             if terminated or truncated:
                 break
-            agent_obs = env.agent_observation(obs)
+        t_after = clock()
         metrics = env.episode_metrics()
         steps = [s.to_dict() for s in getattr(agent, "step_records", [])]
         stats = agent.stats() if hasattr(agent, "stats") else {}
@@ -256,6 +272,7 @@ class EpisodeWorker:
             parse_failures=int(stats.get("parse_failures", 0)),
             episode_seed=seed,
             wall_time_s=0.0,
+            step_timing=None,
         )
         if self.config.save_steps:
             snapshot = agent.map_snapshot() if hasattr(agent, "map_snapshot") else None
@@ -270,7 +287,10 @@ class EpisodeWorker:
                 "metrics": metrics,
             }
             write_step_file(self.run_dir, episode.episode_id, payload, snapshot)
-        record.wall_time_s = round(time.perf_counter() - t0, 3)
+        t_done = time.perf_counter()
+        timer.outside_ms += (t_done - t_after) * 1e3
+        record.wall_time_s = round(t_done - t0, 3)
+        record.step_timing = timer.record()
         return record.to_dict()
 
     def close(self) -> None:

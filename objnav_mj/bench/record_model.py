@@ -58,6 +58,7 @@ class EpisodeRecord:
     parse_failures: int = _meta()
     episode_seed: int = _meta()
     wall_time_s: float = _meta(timing=True)
+    step_timing: dict[str, Any] | None = _meta(timing=True)  # objnav_mj/bench/step_timing.py
 
     def to_dict(self) -> dict[str, Any]:
         """The record as the JSON object written to episodes.jsonl (keys in field order)."""

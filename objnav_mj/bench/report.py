@@ -1,11 +1,12 @@
 """Summary tables of one run and side-by-side comparisons of several (pandas).
 
 `run_tables(records)` gives overall / per category / per goal room type / per failure mode / VLM
-cost tables; `compare_table(runs)` gives the paper's Table 2/3 layout (SR and SPL in percent)
-with N and 95% intervals (Wilson for SR, fixed-seed bootstrap for SPL); `paired_table(runs)`
-gives the first run's SPL and SR minus each other run's on the episodes both ran, with a
-paired bootstrap 95% interval. Writers emit Markdown (best value in bold), CSV (plain numbers)
-and LaTeX (booktabs, best in bold).
+cost tables, and where the records have step timings the time per step of each part
+(`step_timing.timing_table`); `compare_table(runs)` gives the paper's Table 2/3 layout (SR and
+SPL in percent) with N and 95% intervals (Wilson for SR, fixed-seed bootstrap for SPL);
+`paired_table(runs)` gives the first run's SPL and SR minus each other run's on the episodes
+both ran, with a paired bootstrap 95% interval. Writers emit Markdown (best value in bold), CSV
+(plain numbers) and LaTeX (booktabs, best in bold).
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import pandas as pd
 from objnav_mj.bench.failures import PAPER_MODES, FailureMode
 from objnav_mj.bench.record_model import GROUPINGS, SUMMARY_COLUMNS, SummaryColumn
 from objnav_mj.bench.stats import bootstrap_mean_interval, paired_difference, wilson_interval
+from objnav_mj.bench.step_timing import timing_table
 
 
 def records_frame(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
@@ -109,12 +111,16 @@ def run_tables(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
     df = records_frame(records)
     if df.empty:
         raise ValueError("the run has no finished episodes yet")
-    return {
+    tables = {
         "overall": pd.DataFrame([_summary_row(df)]),
         **{stem: _grouped(df, column, label) for stem, column, label in GROUPINGS},
         "failure_modes": failure_table(df),
         "vlm_cost": vlm_cost_table(df),
     }
+    timing = timing_table(records)  # runs recorded before step timings have none
+    if timing is not None:
+        tables["step_timing"] = timing
+    return tables
 
 
 @dataclass
@@ -205,7 +211,7 @@ def display_columns(df: pd.DataFrame, mark_best: bool) -> list[DisplayColumn]:
     for col in df.columns:
         if col.endswith("_lo") or col.endswith("_hi"):
             continue
-        precise = col.endswith(("_s", "_rate")) or "per_" in col  # small costs and fractions
+        precise = col.endswith(("_s", "_ms", "_rate")) or "per_" in col  # costs, fractions
         signed = col.endswith(DIFF_SUFFIX)  # a difference: +1.4, interval -2.9 to +6.8
         values = list(df[col])
         marks = [col in best and bool(np.isclose(float(v), best[col])) for v in values]

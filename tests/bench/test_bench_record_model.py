@@ -59,4 +59,4 @@ def test_docs_list_every_field_in_order_and_the_timings():
     section = text.split("### episodes.jsonl", 1)[1].split("\n\n`wall_time_s`", 1)[0]
     documented = re.findall(r"`(\w+)`", section.split("| --- | --- |", 1)[1])
     assert documented == list(RECORD_FIELDS)
-    assert TIMING_FIELDS == {"wall_time_s", "vlm_latency_s"}
+    assert TIMING_FIELDS == {"wall_time_s", "vlm_latency_s", "step_timing"}

@@ -39,6 +39,7 @@ SECTIONS = {
     "per_room_type": "Per goal room type",
     "failure_modes": "Failure modes",
     "vlm_cost": "VLM cost",
+    "step_timing": "Time per step (wall clock, ms)",
 }
 """Headings of the run page's tables after the summary, by report table stem."""
 
@@ -171,7 +172,7 @@ def write_run_html(
         config_items=_config_items(doc, run_dir),
         tables={"overall": _columns(tables["overall"])},
         chart_images=_chart_images(charts, page_dir),
-        sections=[(title, _columns(tables[stem])) for stem, title in SECTIONS.items()],
+        sections=[(title, _columns(tables[s])) for s, title in SECTIONS.items() if s in tables],
         failures=[r for r in records if not r["success"]],
         cards=[_card(r, run_dir, page_dir, pictures, videos) for r in records],
     )
