@@ -30,9 +30,13 @@ __all__ = [
 
 
 def make_agent(
-    config: AgentConfig, vlm: VLMBackend | None = None, detector: Detector | None = None
+    config: AgentConfig,
+    vlm: VLMBackend | None = None,
+    detector: Detector | None = None,
+    build_images: bool | None = None,
 ) -> Agent:
-    """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it."""
+    """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it.
+    `build_images`: the VLM client's (None: only for a backend that reads images)."""
     client = None
     if AGENT_VARIANTS[config.variant].uses_vlm:
         if vlm is None:
@@ -48,5 +52,6 @@ def make_agent(
             prompt_level=config.prompt_level,
             send_action_history=config.use_action_history,
             send_map=config.use_map_image,
+            build_images=build_images,
         )
     return Agent(config, client, detector or make_detector(config.detector))

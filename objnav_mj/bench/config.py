@@ -154,9 +154,11 @@ the episode file itself is checked by its sha256)."""
 EXECUTION_SUBFIELDS: tuple[tuple[str, str], ...] = (
     ("vlm", "base_url"),
     ("vlm", "deadline_s"),
+    ("vlm", "always_build_images"),
 )
 """Nested execution fields: where the VLM server listens (the same model on another port gives
-the same answers; `vlm.model` stays part of the identity) and how long a call may take."""
+the same answers; `vlm.model` stays part of the identity), how long a call may take, and
+whether images no backend reads are built for the record."""
 
 SECRET_FIELDS: tuple[tuple[str, str], ...] = (("vlm", "api_key"),)
 """Never written to config.yaml, never compared."""

@@ -195,7 +195,8 @@ class EpisodeWorker:
         from objnav_mj.agent import make_agent
 
         vlm = self._make_vlm(seed) if self.config.uses_vlm else None
-        return make_agent(self.config.agent, vlm)
+        build_images = True if self.config.vlm.always_build_images else None
+        return make_agent(self.config.agent, vlm, build_images=build_images)
 
     def run(self, episode: Any) -> dict[str, Any]:  # noqa: ANN401 - Episode or its dict
         """Run one episode to the end; write its step file; return its record."""

@@ -78,10 +78,20 @@ class VLMError(ObjnavError, RuntimeError):
 
 @runtime_checkable
 class VLMBackend(Protocol):
-    """images + prompt -> text."""
+    """images + prompt -> text.
+
+    A backend that never looks at `request.images` (the offline `prior` scorer reads the
+    context, `uniform` nothing) sets `reads_images = False`: the client then builds no map
+    image and hashes no image for it, and its exchange records say so (`not_built`).
+    """
 
     name: str
 
     def complete(self, request: VLMRequest) -> VLMReply:
         """Return the model's reply; raise VLMError with a one-line reason on failure."""
         ...
+
+
+def reads_images(backend: object) -> bool:
+    """Whether a backend looks at the request's images (True unless it says otherwise)."""
+    return bool(getattr(backend, "reads_images", True))

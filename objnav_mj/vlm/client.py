@@ -1,5 +1,7 @@
 """VLMClient: the agent's only way to the VLM. Builds the prompt, renders the map image, calls
-the backend, parses, and records every exchange (including failed ones) as it happens.
+the backend, parses, and records every exchange (including failed ones) as it happens. For a
+backend that reads no images (`reads_images = False`: the offline scorers) no image is built or
+hashed; the record's `not_built` names what was skipped.
 
 A reply is untrusted: a server may answer megabytes. The client keeps (and parses) at most
 `MAX_STORED_REPLY_CHARS` of it and records the original length (`response_chars`) and whether
@@ -14,7 +16,13 @@ from typing import Any, Literal
 
 import numpy as np
 
-from objnav_mj.vlm.base import PerceptionContext, VLMBackend, VLMError, VLMRequest
+from objnav_mj.vlm.base import (
+    PerceptionContext,
+    VLMBackend,
+    VLMError,
+    VLMRequest,
+    reads_images,
+)
 from objnav_mj.vlm.exchange import ExchangeLog
 from objnav_mj.vlm.images import image_sha256
 from objnav_mj.vlm.map_image import render_map_image, stairs_in_view
@@ -34,6 +42,8 @@ class VLMClient:
     parse) and the VLMError re-raised, so a run does not silently continue without its VLM.
     on_error="fallback": the failure is recorded and the fallback answer returned.
     log_path: every record is also appended to this JSONL file at once.
+    build_images: None (default) builds and hashes the images only for a backend that reads
+    them (`reads_images`); True always does (a video of the run can then check them).
     """
 
     def __init__(
@@ -45,6 +55,7 @@ class VLMClient:
         map_size: int = 336,
         on_error: Literal["raise", "fallback"] = "raise",
         log_path: Path | None = None,
+        build_images: bool | None = None,
     ) -> None:
         if prompt_level not in PROMPT_LEVELS:
             raise ValueError(f"prompt_level {prompt_level!r} unknown; use one of {PROMPT_LEVELS}")
@@ -57,6 +68,8 @@ class VLMClient:
         self.map_size = map_size
         self.on_error = on_error
         self.log = ExchangeLog(log_path) if log_path is not None else None
+        # None: build the images when the backend reads them; True: always (for replays)
+        self.build_images = reads_images(backend) if build_images is None else build_images
         self.exchanges: list[dict[str, Any]] = []
 
     def reset(self) -> None:
@@ -68,9 +81,14 @@ class VLMClient:
         history = list(context.action_history) if self.send_action_history else None
         stairs = StairsOnMap(context.storey) if stairs_in_view(context) else None
         prompt = build_prompt(self.prompt_level, context.target, history, self.send_map, stairs)
-        images = [np.ascontiguousarray(rgb[..., :3], dtype=np.uint8)]
-        if self.send_map:
-            images.append(render_map_image(context, size=self.map_size))
+        images: list[np.ndarray] = []
+        not_built: list[str] = []
+        if self.build_images:
+            images.append(np.ascontiguousarray(rgb[..., :3], dtype=np.uint8))
+            if self.send_map:
+                images.append(render_map_image(context, size=self.map_size))
+        else:  # nothing would read them (the prompt still says what a real VLM would get)
+            not_built = ["rgb_image", *(["map_image"] if self.send_map else []), "image_sha256"]
         record: dict[str, Any] = {
             "exchange_id": len(self.exchanges),
             "step": int(context.step),
@@ -80,6 +98,7 @@ class VLMClient:
             "with_history": self.send_action_history,
             "prompt_sha256": prompt_sha256(prompt),
             "image_sha256": [image_sha256(im) for im in images],
+            "not_built": not_built,
             "backend": getattr(self.backend, "name", type(self.backend).__name__),
             "model": getattr(self.backend, "model", ""),
         }

@@ -38,6 +38,11 @@ class VLMConfig(BaseModel):
     combine_images: bool = False
     image_format: Literal["png", "jpeg"] = "png"
     send_context: bool = False
+    always_build_images: bool = Field(
+        False,
+        description="build and hash the egocentric and map images even for a backend that "
+        "reads none (prior, uniform), so a video or replay of the run can check them",
+    )
     # local transformers LLaVA-NeXT
     hf_model_path: Path | None = None
     device: str = "cpu"

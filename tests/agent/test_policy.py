@@ -96,7 +96,7 @@ def test_ablation_switches_reach_the_prompt(world):
     _run(world, agent, "bed", 15)
     ex = agent.exchanges[-1]
     assert ex["prompt_level"] == "none" and not ex["with_map"] and not ex["with_history"]
-    assert len(ex["image_sha256"]) == 1
+    assert ex["not_built"] == ["rgb_image", "image_sha256"]  # uniform reads no images
 
 
 def test_random_walk_avoids_walls_and_moves(small_intr):

@@ -47,7 +47,6 @@ def test_records_without_timings_give_no_table():
     assert timing_table([{"episode_id": "a", "step_timing": None}]) is None
 
 
-@pytest.mark.slow
 def test_a_real_run_accounts_for_every_millisecond(tmp_path):
     flags = {"split": "mini", "workers": 1, "max_episodes": 1}
     config = build_run_config(None, flags, ["sim.max_steps=30"])
@@ -70,9 +69,7 @@ def test_a_real_run_accounts_for_every_millisecond(tmp_path):
     measured = table[table["part"] == "step (measured)"].iloc[0]
     summed = table[table["part"] == "sum of the parts"].iloc[0]
     assert summed["mean_ms"] == pytest.approx(measured["mean_ms"], rel=0.05)
-    assert table["share_pct"].iloc[: len(STEP_PARTS)].sum() == pytest.approx(
-        summed["share_pct"]
-    )
+    assert table["share_pct"].iloc[: len(STEP_PARTS)].sum() == pytest.approx(summed["share_pct"])
     from click.testing import CliRunner
 
     from objnav_mj.cli import main

@@ -44,6 +44,7 @@ def run_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
             f"scenes_root={scenes}",
             f"sim.max_steps={MAX_STEPS}",
             f"max_episodes={EPISODES}",
+            "vlm.always_build_images=true",  # the prior scorer reads none: hash them anyway
         ],
     )
     out = tmp_path_factory.mktemp("runs") / "full-prior"

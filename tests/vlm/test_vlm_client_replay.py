@@ -23,6 +23,7 @@ KEYS = {
     "with_history",
     "prompt_sha256",
     "image_sha256",
+    "not_built",
     "backend",
     "model",
     "response_text",
@@ -51,7 +52,9 @@ def test_records_hold_hashes_text_cost_and_parse(tmp_path):
     ctx = make_context(3)
     prompt = build_prompt("full", "bed", ctx.action_history, True)
     assert rec["prompt_sha256"] == prompt_sha256(prompt)
-    assert rec["image_sha256"][0] == image_sha256(make_rgb(3)) and len(rec["image_sha256"]) == 2
+    # the prior scorer reads the context, never pixels: no image is built or hashed for it
+    assert rec["image_sha256"] == []
+    assert rec["not_built"] == ["rgb_image", "map_image", "image_sha256"]
     assert rec["parsed"]["scores"] == answers[3].scores
     assert rec["prompt_tokens"] > 100 and rec["completion_tokens"] > 20
     assert rec["backend"] == "prior-scorer (no VLM)"
@@ -64,7 +67,7 @@ def test_no_map_and_no_history_change_what_is_sent():
     )
     client.ask(make_rgb(1), make_context(1))
     rec = client.exchanges[0]
-    assert len(rec["image_sha256"]) == 1
+    assert rec["not_built"] == ["rgb_image", "image_sha256"]
     assert rec["prompt_sha256"] == prompt_sha256(build_prompt("none", "bed", None, False))
 
 
@@ -144,3 +147,21 @@ def test_replay_tolerates_changed_pixels_when_the_step_is_unambiguous():
     doubled = VLMClient(ReplayBackend(original.exchanges + original.exchanges))
     with pytest.raises(VLMError, match="no exchange"):
         doubled.ask(shifted, make_context(1))  # two candidates: refuse to guess
+
+
+class PixelReadingPrior(PriorBackend):
+    """The prior scorer declared as reading images: it gets the egocentric and map images."""
+
+    reads_images = True
+
+
+def test_a_backend_that_reads_images_gets_them_hashed():
+    client = VLMClient(PixelReadingPrior(seed=0))
+    plain = VLMClient(PriorBackend(seed=0))
+    answers = [c.ask(make_rgb(3), make_context(3))[0] for c in (client, plain)]
+    rec = client.exchanges[0]
+    assert rec["image_sha256"][0] == image_sha256(make_rgb(3)) and len(rec["image_sha256"]) == 2
+    assert rec["not_built"] == []
+    # the images change nothing else: same prompt, same answer
+    assert rec["prompt_sha256"] == plain.exchanges[0]["prompt_sha256"]
+    assert answers[0] == answers[1]

@@ -23,6 +23,7 @@ class HFBackend:
     """A LLaVA-NeXT checkpoint from a local directory (or the Hugging Face cache)."""
 
     name = "hf"
+    reads_images = True
 
     def __init__(
         self,

@@ -34,6 +34,7 @@ class OpenAIBackend:
     """Chat completions with images; one user message, images first, then the prompt."""
 
     name = "openai"
+    reads_images = True
 
     def __init__(self, config: VLMConfig) -> None:
         import openai  # imported here so the rest of the layer does not pay for it

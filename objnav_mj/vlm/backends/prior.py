@@ -308,6 +308,7 @@ class PriorBackend:
     """Co-occurrence + free-space scorer answering in the Full-CoT format (not a VLM)."""
 
     name = PRIOR_NAME
+    reads_images = False  # it reads the PerceptionContext, never pixels
     model = PRIOR_MODEL
 
     def __init__(

@@ -30,6 +30,7 @@ class ReplayBackend:
     """Looks the request up in the log; VLMError naming the prompt hash when it is absent."""
 
     name = "replay"
+    reads_images = True  # the image hashes are its lookup key
 
     def __init__(self, log: Path | list[dict[str, Any]]) -> None:
         records = load_exchanges(log) if isinstance(log, str | Path) else list(log)

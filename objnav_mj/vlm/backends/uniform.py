@@ -15,6 +15,7 @@ class UniformBackend:
     """Answers in the Full-CoT format with all four scores equal."""
 
     name = "uniform (no VLM)"
+    reads_images = False  # it reads nothing
     model = "uniform"
 
     def complete(self, request: VLMRequest) -> VLMReply:
