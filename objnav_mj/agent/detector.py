@@ -154,12 +154,34 @@ def make_detector(config: DetectorConfig) -> Detector:
 
 def describe(det: Detection, depth: np.ndarray, stride: int = 2) -> DetectionInfo:
     """Pixel area, median depth and image third of a detection's mask."""
+    return _describe(
+        det, np.ascontiguousarray(depth[stride // 2 :: stride, stride // 2 :: stride]), stride
+    )
+
+
+def describe_all(dets: list[Detection], depth: np.ndarray, stride: int = 2) -> list[DetectionInfo]:
+    """`describe` of every detection of a frame (the strided depth taken once)."""
+    if not dets:
+        return []
+    strided = np.ascontiguousarray(depth[stride // 2 :: stride, stride // 2 :: stride])
+    return [_describe(d, strided, stride) for d in dets]
+
+
+def _describe(det: Detection, strided_depth: np.ndarray, stride: int) -> DetectionInfo:
+    """`describe` with the depth already strided; the mask is read inside its bounding box."""
     m = det.mask[stride // 2 :: stride, stride // 2 :: stride]
-    area = int(m.sum()) * stride * stride
-    d = depth[stride // 2 :: stride, stride // 2 :: stride][m]
+    cols = np.flatnonzero(m.any(axis=0))
+    if cols.size:
+        c0, c1 = int(cols[0]), int(cols[-1]) + 1
+        rows = np.flatnonzero(m[:, c0:c1].any(axis=1))
+        r0, r1 = int(rows[0]), int(rows[-1]) + 1
+        box = m[r0:r1, c0:c1]
+        area = int(np.count_nonzero(box)) * stride * stride
+        d = strided_depth[r0:r1, c0:c1][box]
+    else:
+        area, d = 0, strided_depth[:0, 0]
     d = d[d > 0]
     dist = float(np.median(d)) if d.size else float("nan")
-    cols = np.flatnonzero(m.any(axis=0))
     w = m.shape[1]
     cx = float(cols.mean()) if cols.size else w / 2.0
     region = "left" if cx < w / 3.0 else ("right" if cx >= 2.0 * w / 3.0 else "center")

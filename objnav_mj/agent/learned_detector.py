@@ -46,9 +46,19 @@ def prepare_frame(
     """Camera frame -> (rgb uint8 h x w x 3 by area averaging, depth float32 h x w nearest).
 
     Nearest depth keeps the sensor's 0 = invalid pixels from bleeding into their neighbours.
+    At a whole-number scale (the camera's 640 x 480 to the net's 160 x 120) both take a faster
+    route to the same pixels: area averaging in float32, where every block mean is exact, then
+    rounded half to even as OpenCV's uint8 path rounds; nearest depth as a strided slice.
     """
-    small_rgb = cv2.resize(rgb, (int(width), int(height)), interpolation=cv2.INTER_AREA)
-    small_depth = nearest_resize(depth.astype(np.float32), width, height)
+    w, h = int(width), int(height)
+    sy, sx = depth.shape[0] // h, depth.shape[1] // w
+    if (sy * h, sx * w) == depth.shape[:2] == rgb.shape[:2] and rgb.dtype == np.uint8:
+        mean = cv2.resize(rgb.astype(np.float32), (w, h), interpolation=cv2.INTER_AREA)
+        small_rgb = np.rint(mean).astype(np.uint8)
+        small_depth = np.ascontiguousarray(depth[::sy, ::sx], dtype=np.float32)
+        return small_rgb, small_depth
+    small_rgb = cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
+    small_depth = nearest_resize(depth.astype(np.float32), w, h)
     return small_rgb, small_depth
 
 
@@ -175,25 +185,35 @@ def region_detections(
 ) -> list[Detection]:
     """Every 8-connected region of one non-background label with >= `min_region_px` pixels, as
     a Detection: its mask upsampled (nearest) to `shape` (h, w), its confidence the region's
-    mean probability."""
+    mean probability. At a whole-number scale a mask is filled only over its region's box
+    (nearest upsampling there repeats each pixel: the same mask)."""
     h, w = int(shape[0]), int(shape[1])
+    sy, sx = h // label.shape[0], w // label.shape[1]
+    exact = (sy * label.shape[0], sx * label.shape[1]) == (h, w)
     out: list[Detection] = []
-    for k in np.unique(label).tolist():
+    for k in np.flatnonzero(np.bincount(label.ravel())).tolist():
         if k == 0:
             continue
         n, comp, stats, _ = cv2.connectedComponentsWithStats(
-            (label == k).astype(np.uint8), connectivity=8
+            (label == k).view(np.uint8), connectivity=8
         )
         for j in range(1, n):
             if stats[j, cv2.CC_STAT_AREA] < min_region_px:
                 continue
             region = comp == j
-            big = cv2.resize(region.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST)
+            if exact:
+                x0, y0 = int(stats[j, cv2.CC_STAT_LEFT]), int(stats[j, cv2.CC_STAT_TOP])
+                x1 = x0 + int(stats[j, cv2.CC_STAT_WIDTH])
+                y1 = y0 + int(stats[j, cv2.CC_STAT_HEIGHT])
+                big = np.zeros((h, w), bool)
+                box = region[y0:y1, x0:x1].view(np.uint8)
+                big[y0 * sy : y1 * sy, x0 * sx : x1 * sx] = cv2.resize(
+                    box, ((x1 - x0) * sx, (y1 - y0) * sy), interpolation=cv2.INTER_NEAREST
+                ).view(bool)
+            else:
+                small = region.view(np.uint8)
+                big = cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST).view(bool)
             out.append(
-                Detection(
-                    category=labels[k],
-                    confidence=float(conf[region].mean()),
-                    mask=big.astype(bool),
-                )
+                Detection(category=labels[k], confidence=float(conf[region].mean()), mask=big)
             )
     return out

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
-from objnav_mj.agent.detector import DetectionInfo, Detector, describe
+from objnav_mj.agent.detector import DetectionInfo, Detector, describe_all
 from objnav_mj.agent.exploration import TURNS, make_strategy
 from objnav_mj.agent.goal_approach import GoalApproach
 from objnav_mj.agent.goal_memory import GoalMemory
@@ -135,7 +135,7 @@ class Agent:
             obs.depth, self.intrinsics, self.camera_height, gps, heading, standing, z is not None
         )
         t_map = time.perf_counter()
-        dets = [describe(d, obs.depth) for d in self.detector.detect(obs, st.rng)]
+        dets = describe_all(self.detector.detect(obs, st.rng), obs.depth)
         network_ms = float(getattr(self.detector, "last_network_ms", 0.0))
         t_det = time.perf_counter()
         vlm_s, exchange_id, vlm_found, vlm_cpu = 0.0, None, None, 0.0
