@@ -1,11 +1,12 @@
 """Per-step cost of the agent's own work (detector, mapping, scorer exchange, planning).
 
-Rendering is excluded: the agent times itself in parts (`Agent.last_timing`, wall clock; the
-same parts as the runs' step timing table: detector network, detector rest, mapping and value
-map, scorer exchange, planner and policy). The goal is set to a category that is not in the
-house, so the agent explores (and, once everything is seen, patrols) for the whole episode and
-the map keeps growing; "step 50" and "step 450" are medians over steps 41-60 and 441-460 of all
-episodes. The figures are printed for the whole `act` and without the detector's network
+Rendering is excluded: the agent times itself in parts (`Agent.last_timing`, the same parts as
+the runs' step timing table: detector network, detector rest, mapping and value map, scorer
+exchange, planner and policy), here in process CPU time unless `--clock wall` (the runs use
+the wall clock; on a shared machine other processes' turns would count). The goal is set to a
+category that is not in the house, so the agent explores (and, once everything is seen,
+patrols) for the whole episode and the map keeps growing; "step 50" and "step 450" are medians
+over steps 41-60 and 441-460 of all episodes. The figures are printed for the whole `act` and without the detector's network
 (the learned detector's onnxruntime call, which has its own budget), the last line against the
 targets: all but the network at most 5 ms median, step 450 at most 1.3x step 50.
 
@@ -40,6 +41,7 @@ from objnav_mj.vlm.config import VLMConfig  # noqa: E402
 from objnav_mj.vlm.factory import make_backend  # noqa: E402
 
 ABSENT = "absent_object"
+CLOCKS = {"cpu": (time.process_time, "process CPU time"), "wall": (time.perf_counter, "wall clock")}
 
 
 def step_timing(agent: Agent) -> dict:
@@ -115,6 +117,13 @@ def main() -> None:
     ap.add_argument("--variant", default="full")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--config", type=Path, default=None, help="run config YAML (agent, sim)")
+    ap.add_argument(
+        "--clock",
+        choices=list(CLOCKS),
+        default="cpu",
+        help="the parts' clock: process CPU time (default; a shared machine's waits do not "
+        "count) or wall clock (what the runs' step timing uses)",
+    )
     args = ap.parse_args()
     raw = yaml.safe_load(args.config.read_text()) if args.config else {}
     sim = dict(raw.get("sim") or {})
@@ -122,6 +131,9 @@ def main() -> None:
     args.variant = cfg.variant
     vlm = make_backend(VLMConfig(backend="prior")) if cfg.variant == "full" else None
     agent = make_agent(cfg, vlm)
+    agent.clock = CLOCKS[args.clock][0]
+    if hasattr(agent.detector, "clock"):  # the learned detector times its network with it
+        agent.detector.clock = CLOCKS[args.clock][0]
     t0 = time.perf_counter()
     if args.source == "env":
         if args.episodes is None or args.scenes_root is None:
@@ -133,14 +145,15 @@ def main() -> None:
     print(
         f"cpu affinity: {sorted(os.sched_getaffinity(0))}; variant {args.variant}; "
         f"config {args.config or '-'} (sim {sim or 'defaults'}); "
-        f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall"
+        f"{len(runs)} runs, {len(all_ms)} steps, {time.perf_counter() - t0:.0f} s wall; "
+        f"parts in {CLOCKS[args.clock][1]}"
     )
     for part in AGENT_TIMING_PARTS:
         print(f"  median {part:20s} {np.median(window(runs, 1, 10**6, part + '_ms')):7.2f} ms")
     for key, label in (
-        ("act_ms", "wall clock, the whole act"),
+        ("act_ms", f"{CLOCKS[args.clock][1]}, the whole act"),
         ("cpu", "process CPU time, the VLM call excluded"),
-        ("without_network_ms", "wall clock, all but the detector network"),
+        ("without_network_ms", f"{CLOCKS[args.clock][1]}, all but the detector network"),
     ):
         v = window(runs, 1, 10**6, key)
         print(
@@ -161,8 +174,8 @@ def main() -> None:
     s450 = window(runs, 441, 460, "without_network_ms")
     ratio = np.median(s450) / np.median(s50) if s50 and s450 else float("nan")
     print(
-        f"targets (all but the network, wall clock): median {np.median(v):.2f} ms (<= 5 ms: "
-        f"{'met' if np.median(v) <= 5.0 else 'NOT met'}); step 450 / step 50 {ratio:.2f} "
+        f"targets (all but the network, {CLOCKS[args.clock][1]}): median {np.median(v):.2f} ms "
+        f"(<= 5 ms: {'met' if np.median(v) <= 5.0 else 'NOT met'}); step 450 / step 50 {ratio:.2f} "
         f"(<= 1.3: {'met' if ratio <= 1.3 else 'NOT met'})"
     )
 

@@ -121,6 +121,7 @@ class LearnedDetector:
     """Detector protocol over an ONNX segmentation net; one onnxruntime thread by default."""
 
     needs_semantic = False  # RGB-D only: the simulator skips the semantic pass for it
+    clock = staticmethod(time.perf_counter)  # of `last_network_ms` (as the agent's clock)
 
     def __init__(
         self,
@@ -145,7 +146,7 @@ class LearnedDetector:
             )
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph types
             raise LearnedDetectorError(f"{self.model_path}: cannot load ONNX model: {exc}") from exc
-        self.last_network_ms = 0.0  # the last frame's `session.run`, wall clock (step timing)
+        self.last_network_ms = 0.0  # the last frame's `session.run` (step timing)
         names = sorted(i.name for i in self.session.get_inputs())
         if names != ["depth", "rgb"]:
             raise LearnedDetectorError(f"{self.model_path}: inputs {names}, want depth and rgb")
@@ -155,9 +156,9 @@ class LearnedDetector:
         the operating threshold."""
         c = self.card
         small_rgb, small_depth = prepare_frame(rgb, depth, c.input_width, c.input_height)
-        t0 = time.perf_counter()
+        t0 = self.clock()
         label, conf = self.session.run(None, {"rgb": small_rgb[None], "depth": small_depth[None]})
-        self.last_network_ms = (time.perf_counter() - t0) * 1e3
+        self.last_network_ms = (self.clock() - t0) * 1e3
         return label[0], conf[0]
 
     def label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -42,6 +42,10 @@ CONTEXT_HALF_M: float = AgentConfig.model_fields["context_half_m"].default
 class Agent:
     """One ObjectNav agent; `reset` per episode, then `act` per observation."""
 
+    clock = staticmethod(time.perf_counter)
+    """The clock of `last_timing` (a benchmark may set `time.process_time` on an instance; the
+    detector's `clock` should match it)."""
+
     def __init__(self, config: AgentConfig, client: VLMClient | None, detector: Detector) -> None:
         self.config = config
         self.client = client
@@ -114,6 +118,8 @@ class Agent:
         """Map, detect, ask the VLM, decide; returns the next discrete action."""
         if not self._ready:
             raise RuntimeError("Agent.act called before Agent.reset")
+        clock = self.clock
+        k0 = clock()
         t0 = time.perf_counter()
         c0 = time.process_time()
         cfg, st = self.config, self.state
@@ -134,23 +140,23 @@ class Agent:
         patch = st.map.update(
             obs.depth, self.intrinsics, self.camera_height, gps, heading, standing, z is not None
         )
-        t_map = time.perf_counter()
+        k_map = clock()
         dets = describe_all(self.detector.detect(obs, st.rng), obs.depth)
         network_ms = float(getattr(self.detector, "last_network_ms", 0.0))
-        t_det = time.perf_counter()
+        k_det = clock()
         vlm_s, exchange_id, vlm_found, vlm_cpu = 0.0, None, None, 0.0
-        t_ask = t_det
+        k_ask = k_det
         if self.client is not None and st.step % cfg.vlm_every_n_steps == 0:
             context = self._context(dets, gps, heading)
             tv, cv = time.perf_counter(), time.process_time()
             parsed, record = self.client.ask(obs.rgb, context)
-            t_ask = time.perf_counter()
-            vlm_s = t_ask - tv
+            vlm_s = time.perf_counter() - tv
             vlm_cpu += time.process_time() - cv
+            k_ask = clock()
             exchange_id = record["exchange_id"]
             vlm_found = parsed.found
             st.values.update(patch, parsed.scores, self.intrinsics.hfov, st.map.explored)
-        t_val = time.perf_counter()
+        k_val = clock()
         approaching = self.machine.mode == Mode.GOAL
         eye_height = None if z is None else self.camera_height + standing
         if st.memory.observe(
@@ -174,13 +180,13 @@ class Agent:
         step_record = self._record(decision, gps, heading, dets, exchange_id, ms)
         step_record.storey = None if z is None else st.storey
         self.step_records.append(step_record)
-        t_done = time.perf_counter()
-        self.last_timing = {  # AGENT_TIMING_PARTS, ms; they add up to the whole call
+        k_done = clock()
+        self.last_timing = {  # AGENT_TIMING_PARTS, ms of `clock`; they add up to the whole call
             "detector_network": network_ms,
-            "detector_rest": (t_det - t_map) * 1e3 - network_ms,
-            "mapping": ((t_map - t0) + (t_val - t_ask)) * 1e3,
-            "scorer": (t_ask - t_det) * 1e3,
-            "policy": (t_done - t_val) * 1e3,
+            "detector_rest": (k_det - k_map) * 1e3 - network_ms,
+            "mapping": ((k_map - k0) + (k_val - k_ask)) * 1e3,
+            "scorer": (k_ask - k_det) * 1e3,
+            "policy": (k_done - k_val) * 1e3,
         }
         return decision.action
 
