@@ -6,9 +6,10 @@ exchange, planner and policy), here in process CPU time unless `--clock wall` (t
 the wall clock; on a shared machine other processes' turns would count). The goal is set to a
 category that is not in the house, so the agent explores (and, once everything is seen,
 patrols) for the whole episode and the map keeps growing; "step 50" and "step 450" are medians
-over steps 41-60 and 441-460 of all episodes. The figures are printed for the whole `act` and without the detector's network
-(the learned detector's onnxruntime call, which has its own budget), the last line against the
-targets: all but the network at most 5 ms median, step 450 at most 1.3x step 50.
+over steps 41-60 and 441-460 of all episodes. The figures are printed for the whole `act` and
+without the detector's network (the learned detector's onnxruntime call, which has its own
+budget), the last line against the targets: all but the network at most 5 ms median, step 450
+at most 1.3x step 50.
 
     taskset -c 0 python benchmarks/bench_agent_step.py --episodes episodes/val_v1.json.gz \
         --scenes-root scenes -n 3
