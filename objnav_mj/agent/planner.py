@@ -89,9 +89,8 @@ def build_plan_grid(omap: ObstacleMap, gps: np.ndarray, config: AgentConfig) -> 
     c1 = c1 - max((c1 - bc1) // f, 0) * f
     nav_f = omap.navigable(r0, r1, c0, c1)
     unk_f = omap.explored[r0:r1, c0:c1] == 0
-    mr, mc = (r1 - r0) // f, (c1 - c0) // f
-    nav = nav_f.reshape(mr, f, mc, f).all(axis=(1, 3))
-    unknown = unk_f.reshape(mr, f, mc, f).any(axis=(1, 3))
+    nav = pooled_all(nav_f, f)
+    unknown = pooled_any(unk_f, f)
     sr, sc = (ar - r0) // f, (ac - c0) // f
     # the agent's own cell and its neighbours are always usable (it stands there)
     nav[max(sr - 1, 0) : sr + 2, max(sc - 1, 0) : sc + 2] = True
@@ -162,10 +161,29 @@ def farthest_cell(f: Frontier, dist: np.ndarray) -> tuple[int, int] | None:
     return int(f.rows[i]), int(f.cols[i])
 
 
+def _blocks(window: np.ndarray, factor: int) -> list[np.ndarray]:
+    """The factor x factor strided views whose element (i, j) is a cell of block (i, j):
+    pooling with them is a few whole-array operations instead of a reduction over two inner
+    axes of a reshape, which numpy runs an order of magnitude slower."""
+    return [window[i::factor, j::factor] for i in range(factor) for j in range(factor)]
+
+
+def pooled_all(window: np.ndarray, factor: int) -> np.ndarray:
+    """A fine boolean window (a planning window's cells) pooled: True where every cell is."""
+    blocks = _blocks(window, factor)
+    out = blocks[0].astype(bool)
+    for b in blocks[1:]:
+        np.logical_and(out, b, out=out)
+    return out
+
+
 def pooled_any(window: np.ndarray, factor: int) -> np.ndarray:
     """A fine boolean window (a planning window's cells) pooled: True where any cell is."""
-    rows, cols = window.shape[0] // factor, window.shape[1] // factor
-    return window.reshape(rows, factor, cols, factor).any(axis=(1, 3))
+    blocks = _blocks(window, factor)
+    out = blocks[0].astype(bool)
+    for b in blocks[1:]:
+        np.logical_or(out, b, out=out)
+    return out
 
 
 def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
@@ -173,6 +191,9 @@ def pooled_values(grid: PlanGrid, value: np.ndarray) -> np.ndarray:
     f = grid.factor
     mr, mc = grid.navigable.shape
     sub = value[grid.r0 : grid.r0 + mr * f, grid.c0 : grid.c0 + mc * f]
+    if f == 2:  # the default 0.1 m cells: numpy's own summation order, bit for bit
+        a, b, c, d = _blocks(sub, 2)
+        return ((a + b) + (c + d)) / 4
     return sub.reshape(mr, f, mc, f).mean(axis=(1, 3))
 
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 import logging
 import math
 import re
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Any
 
 from objnav_mj.constants import SCORE_KEYS
@@ -124,8 +124,22 @@ class ParsedAnswer:
     notes: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-able form stored in exchange records."""
-        return asdict(self)
+        """JSON-able form stored in exchange records (what `asdict` gives: the fields in order,
+        the dicts and the list copied; their items are plain values, so a shallow copy is the
+        whole copy, at a fraction of `asdict`'s cost once a step)."""
+        return {
+            "room_type": self.room_type,
+            "can_be_found": self.can_be_found,
+            "found": self.found,
+            "recommended_action": self.recommended_action,
+            "scores": dict(self.scores),
+            "ok": self.ok,
+            "fallback_used": self.fallback_used,
+            "raw_scores": dict(self.raw_scores),
+            "scale": self.scale,
+            "contradiction": self.contradiction,
+            "notes": list(self.notes),
+        }
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> ParsedAnswer:

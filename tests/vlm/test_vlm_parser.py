@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import asdict, fields
 from pathlib import Path
 
 import pytest
@@ -67,6 +68,14 @@ def test_to_dict_round_trip():
     answer = parse_response(CORPUS[0]["text"])
     again = ParsedAnswer.from_dict(answer.to_dict())
     assert again == answer
+
+
+def test_to_dict_is_asdict_with_its_own_containers():
+    for case in CORPUS:
+        answer = parse_response(case["text"])
+        d = answer.to_dict()
+        assert d == asdict(answer) and list(d) == [f.name for f in fields(ParsedAnswer)]
+        assert d["scores"] is not answer.scores and d["notes"] is not answer.notes
 
 
 # ---- property tests ---------------------------------------------------------------------
