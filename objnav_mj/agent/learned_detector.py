@@ -187,12 +187,15 @@ def region_detections(
     """Every 8-connected region of one non-background label with >= `min_region_px` pixels, as
     a Detection: its mask upsampled (nearest) to `shape` (h, w), its confidence the region's
     mean probability. At a whole-number scale a mask is filled only over its region's box
-    (nearest upsampling there repeats each pixel: the same mask)."""
+    (nearest upsampling there repeats each pixel: the same mask); a label with fewer pixels
+    than `min_region_px` in all is not labelled at all."""
     h, w = int(shape[0]), int(shape[1])
     sy, sx = h // label.shape[0], w // label.shape[1]
     exact = (sy * label.shape[0], sx * label.shape[1]) == (h, w)
     out: list[Detection] = []
-    for k in np.flatnonzero(np.bincount(label.ravel())).tolist():
+    counts = np.bincount(label.ravel())
+    # a label with fewer pixels in all than a region needs has no region: no labelling pass
+    for k in np.flatnonzero(counts >= max(min_region_px, 1)).tolist():
         if k == 0:
             continue
         n, comp, stats, _ = cv2.connectedComponentsWithStats(

@@ -68,9 +68,9 @@ def classify_steps(
     max_rise = max_fall if on_stairs else cfg.stair_max_rise_m
     ok = (jump <= max_rise) & (jump >= -max_fall)
     walkable = np.logical_and.accumulate(ok, axis=1)
-    rises = np.cumsum(walkable & (jump >= cfg.stair_min_rise_m), axis=1)
-    falls = np.cumsum(walkable & (jump <= -cfg.stair_min_rise_m), axis=1)
-    staircase = (rises[:, -1] >= cfg.stair_min_steps) | (falls[:, -1] >= cfg.stair_min_steps)
+    rises = np.count_nonzero(walkable & (jump >= cfg.stair_min_rise_m), axis=1)
+    falls = np.count_nonzero(walkable & (jump <= -cfg.stair_min_rise_m), axis=1)
+    staircase = (rises >= cfg.stair_min_steps) | (falls >= cfg.stair_min_steps)
     level = filled[:, 1:]  # the surface height of each bin
     # a point is on the staircase when its bin is walkable and it is not far below the
     # bin's surface (the riser face up to the tread, not something under an overhang)

@@ -46,6 +46,7 @@ def _labels(seed: int) -> tuple[np.ndarray, np.ndarray]:
         r, c = rng.integers(0, 100), rng.integers(0, 140)
         label[r : r + rng.integers(5, 30), c : c + rng.integers(5, 40)] = k
     label[rng.random((120, 160)) < 0.02] = 3  # specks: small regions
+    label[119, 0:10:2] = 5  # a label with fewer pixels in all than a region needs
     return label, rng.random((120, 160)).astype(np.float32)
 
 
@@ -67,7 +68,7 @@ def _plain_regions(label, conf, names, min_px, shape):
 
 
 def test_region_masks_match_a_full_upsampling():
-    names = ("background", "a", "b", "c", "d")
+    names = ("background", "a", "b", "c", "d", "e")
     for seed in range(4):
         label, conf = _labels(seed)
         for shape in ((480, 640), (300, 500)):  # whole-number scale and not
