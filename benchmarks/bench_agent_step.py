@@ -150,7 +150,8 @@ def main() -> None:
         f"parts in {CLOCKS[args.clock][1]}"
     )
     for part in AGENT_TIMING_PARTS:
-        print(f"  median {part:20s} {np.median(window(runs, 1, 10**6, part + '_ms')):7.2f} ms")
+        v = window(runs, 1, 10**6, part + "_ms")
+        print(f"  {part:20s} median {np.median(v):7.2f} ms, mean {np.mean(v):7.2f} ms")
     for key, label in (
         ("act_ms", f"{CLOCKS[args.clock][1]}, the whole act"),
         ("cpu", "process CPU time, the VLM call excluded"),
