@@ -38,6 +38,11 @@ PART_LABELS: dict[str, str] = {
 }
 """How the report names each part."""
 
+OWN_WORK_EXCLUDES: tuple[str, ...] = ("sim", "detector_network")
+"""The parts left out of `own_work`, each step's agent and runner work beside the simulator and
+the detector's network (which have budgets of their own): its median is a per-step figure,
+which the parts' own medians cannot give (medians do not add up)."""
+
 CLOCK = "perf_counter"
 """The clock of every figure: wall time (`time.perf_counter`), in milliseconds."""
 
@@ -93,6 +98,7 @@ class StepTimer:
 
     def __init__(self) -> None:
         self.steps: list[float] = []
+        self.own_work: list[float] = []
         self.parts: dict[str, list[float]] = {p: [] for p in STEP_PARTS}
         self.outside_ms = 0.0  # reset before the first step, records and step file after
 
@@ -104,14 +110,16 @@ class StepTimer:
         self.steps.append(step_ms)
         for p in STEP_PARTS:
             self.parts[p].append(parts.get(p, 0.0))
+        self.own_work.append(sum(v for p, v in parts.items() if p not in OWN_WORK_EXCLUDES))
 
     def record(self) -> dict[str, Any]:
-        """JSON-able summary: the clock, the step count, the step and each part."""
+        """JSON-able summary: the clock, the step count, the step, each part and `own_work`."""
         return {
             "clock": CLOCK,
             "steps": len(self.steps),
             "step": histogram(self.steps),
             "parts": {p: histogram(v) for p, v in self.parts.items()},
+            "own_work": histogram(self.own_work),
             "outside_steps_ms": round(self.outside_ms, 3),
         }
 
@@ -153,6 +161,10 @@ def timing_table(records: Sequence[dict[str, Any]]) -> pd.DataFrame | None:
         rows.append(row(PART_LABELS[p], hists, total))
     rows.append(row("sum of the parts", None, parts_total))
     rows.append(row("step (measured)", [t["step"] for t in timed], step_mean * steps))
+    own = [t["own_work"] for t in timed if "own_work" in t]
+    if len(own) == len(timed):
+        total = sum(float(h["sum_ms"]) for h in own)
+        rows.append(row("all but simulation and network", own, total))
     outside = row("outside the steps (reset, records)", None, 0.0)
     outside["mean_ms"] = sum(float(t.get("outside_steps_ms", 0.0)) for t in timed) / steps
     outside["share_pct"] = math.nan

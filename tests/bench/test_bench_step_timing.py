@@ -63,6 +63,9 @@ def test_a_real_run_accounts_for_every_millisecond(tmp_path):
     assert abs(parts_ms - step_ms) <= 0.05 * step_ms
     for part in ("sim", "detector_network", "detector_rest", "mapping", "scorer", "policy"):
         assert timing["parts"][part]["sum_ms"] > 0, part
+    own = timing["own_work"]["sum_ms"]
+    budgeted = timing["parts"]["sim"]["sum_ms"] + timing["parts"]["detector_network"]["sum_ms"]
+    assert own == pytest.approx(parts_ms - budgeted, abs=0.01)
     assert "step_timing" not in deterministic_view(record)
     # the report's table (Markdown and the HTML page)
     table = timing_table(summary.records)
