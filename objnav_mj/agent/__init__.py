@@ -36,9 +36,11 @@ def make_agent(
     vlm: VLMBackend | None = None,
     detector: Detector | None = None,
     frontier_cost: FrontierCost | None = None,
+    build_images: bool | None = None,
 ) -> Agent:
     """Build an agent of `config.variant`; `full` needs a VLM backend, the others ignore it;
-    the privileged `oracle_ranked` needs `frontier_cost` (the bench's ground truth)."""
+    the privileged `oracle_ranked` needs `frontier_cost` (the bench's ground truth).
+    `build_images`: the VLM client's (None: only for a backend that reads images)."""
     client = None
     if AGENT_VARIANTS[config.variant].uses_vlm:
         if vlm is None:
@@ -54,5 +56,6 @@ def make_agent(
             prompt_level=config.prompt_level,
             send_action_history=config.use_action_history,
             send_map=config.use_map_image,
+            build_images=build_images,
         )
     return Agent(config, client, detector or make_detector(config.detector), frontier_cost)

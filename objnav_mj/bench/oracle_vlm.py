@@ -41,6 +41,8 @@ def region_bearings(hfov: float) -> dict[str, np.ndarray]:
 class OracleBackend:
     """Scores from the true geodesic progress per image region (privileged)."""
 
+    reads_images = False  # it reads the agent's pose from the PerceptionContext, never pixels
+
     def __init__(
         self, truth: EpisodeTruth, rooms: bool, noise: float, seed: int, hfov: float, range_m: float
     ) -> None:
