@@ -58,12 +58,21 @@ def deterministic_view(record: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in record.items() if k not in NONDETERMINISTIC_FIELDS}
 
 
+def _admits_none(annotation: object) -> bool:
+    """Whether a field's type allows None (`X | None`)."""
+    return type(None) in typing.get_args(annotation)
+
+
 _RECORD: type[BaseModel] = create_model(
     "EpisodeRecordModel",
     __config__=ConfigDict(strict=True, extra="forbid"),
-    **{k: (t, ...) for k, t in typing.get_type_hints(EpisodeRecord).items()},
+    **{
+        k: (t, None if k in TIMING_FIELDS and _admits_none(t) else ...)
+        for k, t in typing.get_type_hints(EpisodeRecord).items()
+    },
 )
-"""EpisodeRecord as a strict pydantic model: what a line read back must be."""
+"""EpisodeRecord as a strict pydantic model: what a line read back must be. An optional timing
+field (`step_timing`) may be absent: records written before it existed still read."""
 
 
 def _check_record(path: Path, lineno: int, raw: bytes) -> dict[str, Any]:

@@ -11,6 +11,7 @@ import pytest
 from objnav_mj.bench.config import RunConfig, build_run_config
 from objnav_mj.bench.records import (
     RECORD_FIELDS,
+    RECORDS_FILE,
     RecordsError,
     RecordWriter,
     deterministic_view,
@@ -144,3 +145,16 @@ def test_run_dir_refuses_a_foreign_non_empty_dir(tmp_path):
     with pytest.raises(RunDirError, match="not empty"):
         prepare_run_dir(tmp_path / "run", RunConfig(), episodes)
     assert not (tmp_path / "run" / CONFIG_FILE).exists()
+
+
+def test_records_from_before_step_timing_still_read_and_a_bad_timing_is_refused(tmp_path):
+    """The committed reference runs predate `step_timing`: a record without it reads; a record
+    whose step_timing is not a mapping is an error naming the line."""
+    old = full_record("a")
+    del old["step_timing"]
+    (tmp_path / RECORDS_FILE).write_text(json.dumps(old) + "\n")
+    assert [r["episode_id"] for r in read_records(tmp_path)] == ["a"]
+    bad = full_record("b", step_timing=[1, 2])
+    (tmp_path / RECORDS_FILE).write_text(json.dumps(old) + "\n" + json.dumps(bad) + "\n")
+    with pytest.raises(RecordsError, match=r"line 2: record field 'step_timing'"):
+        read_records(tmp_path)
