@@ -9,6 +9,8 @@ from pathlib import Path
 
 import click
 
+from objnav_mj.cli_support import fail
+
 
 @click.command("episodes")
 @click.option(
@@ -67,7 +69,7 @@ def generate_episodes(
     """Sample ObjectNav episodes for every scene under a directory (validated first; scenes
     without a metadata sidecar use metadata derived from their MJCF). The sampler follows the
     scenes' generator version; any failure is one line (exit 2)."""
-    from objnav_mj.cli_support import fail, one_line
+    from objnav_mj.cli_support import one_line
     from objnav_mj.episodes.sampler_choice import choose_sampler, scene_sampling
     from objnav_mj.episodes.sampling import SamplingConfig, generate_episodes_for_dir
     from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
@@ -132,7 +134,7 @@ def generate_episodes(
 
 
 def _validate_first(scenes_dir: Path) -> None:
-    """`objnav-bench validate` on the scenes: stop (exit 1) before sampling if any is broken."""
+    """`objnav-bench validate` on the scenes: stop (exit 2) before sampling if any is broken."""
     from objnav_mj.scenes.commands import print_reports
     from objnav_mj.scenes.metadata import SceneFileError
     from objnav_mj.scenes.validate import validate_dir
@@ -140,10 +142,10 @@ def _validate_first(scenes_dir: Path) -> None:
     try:
         reports = validate_dir(scenes_dir)
     except SceneFileError as exc:
-        raise click.ClickException(str(exc)) from exc
+        fail(str(exc))
     bad = print_reports(reports, quiet=True)
     if bad:
-        raise click.ClickException(
+        fail(
             f"{bad}/{len(reports)} scenes in {scenes_dir} are invalid (above); fix them or pass "
             "--no-validate"
         )
@@ -206,7 +208,7 @@ def freeze_split(name: str, root: Path | None, workers: int) -> None:
             )
         manifest = build_split(name, root or data_root(), workers=workers)
     except SplitError as exc:
-        raise click.ClickException(str(exc)) from exc
+        fail(str(exc))
     click.echo(
         f"split {name!r}: {manifest['num_scenes']} scenes, {manifest['num_episodes']} "
         f"episodes, {len(manifest['files'])} files (scene generator "
@@ -230,7 +232,7 @@ def split_stats(name: str, root: Path | None, as_json: bool) -> None:
     base = root or data_root()
     path = base / "episodes" / f"{name}.json.gz"
     if not path.is_file():
-        raise click.ClickException(f"split {name!r}: no episode file {path}")
+        fail(f"split {name!r}: no episode file {path}")
     try:
         episodes = load_episodes(path)
         if (base / "episodes" / f"{name}.manifest.json").is_file():
@@ -240,7 +242,7 @@ def split_stats(name: str, root: Path | None, as_json: bool) -> None:
             if spec is not None and spec.scenes == "materialise":
                 materialise_split(name, base)
     except (EpisodeFileError, SplitError) as exc:
-        raise click.ClickException(str(exc)) from exc
+        fail(str(exc))
     stats = split_statistics(episodes, base / "scenes")
     if as_json:
         click.echo(json.dumps(stats, indent=1, sort_keys=True))

@@ -6,17 +6,16 @@ Module-level imports stay light (click only); the heavy modules load inside each
 from __future__ import annotations
 
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
 
-def input_error(message: str) -> click.ClickException:
-    """A one-line `Error: ...` with exit code 2 (bad input), as the other commands give."""
-    from objnav_mj.cli_support import EXIT_USAGE
+def input_error(message: str) -> NoReturn:
+    """A one-line `error: ...` on stderr with exit code 2 (bad input), as every command gives."""
+    from objnav_mj.cli_support import fail
 
-    exc = click.ClickException(message)
-    exc.exit_code = EXIT_USAGE
-    return exc
+    fail(message)
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -80,7 +79,7 @@ def validate(path: Path, quiet: bool) -> None:
     try:
         reports = [validate_scene(path)] if path.is_file() else validate_dir(path)
     except SceneFileError as exc:
-        raise input_error(str(exc)) from None
+        input_error(str(exc))
     bad = print_reports(reports, quiet)
     click.echo(f"{len(reports) - bad}/{len(reports)} scenes valid")
     if bad:
@@ -129,13 +128,13 @@ def scene_metadata(xml_path: Path, out: Path | None, force: bool) -> None:
 
     target = out or metadata_path_for(xml_path)
     if target.exists() and not force:
-        raise input_error(f"{target} exists; pass --force to overwrite it")
+        input_error(f"{target} exists; pass --force to overwrite it")
     try:
         meta = derive_metadata(load_model(xml_path))
     except SceneFileError as exc:
         text = str(exc)
         message = text if text.startswith(str(xml_path)) else f"{xml_path}: {text}"
-        raise input_error(message) from None
+        input_error(message)
     save_metadata(meta, target)
     click.echo(
         f"wrote {target}: {len(meta.rooms)} rooms (type 'unknown': edit them), "
@@ -176,4 +175,4 @@ def show_scene(xml_path: Path, out_png: Path, ego: bool, per_room: int) -> None:
             ego_png = out_png.with_name(out_png.stem + "_ego.png")
             click.echo(f"wrote {render_ego_views(xml_path, ego_png, per_room)}")
     except (SceneFileError, GLBackendError) as exc:
-        raise input_error(str(exc)) from None
+        input_error(str(exc))

@@ -122,7 +122,7 @@ def test_generate_episodes_refuses_a_broken_scene_before_writing(scene_dir, tmp_
     res = CliRunner().invoke(
         main, ["generate", "episodes", "--scenes", str(scene_dir), "--out", str(out)]
     )
-    assert res.exit_code == 1 and "no walkable floor" in res.output
+    assert res.exit_code == 2 and "no walkable floor" in res.output
     assert not out.exists()
 
 
