@@ -36,6 +36,8 @@ TOP_COMMANDS = {
     "train-detector": "objnav_mj.perception.commands:train_detector",
     "eval-detector": "objnav_mj.perception.commands:eval_detector",
     "tune-detector": "objnav_mj.perception.commands:tune_detector",
+    "build-scorer-data": "objnav_mj.perception.scorer_commands:build_scorer_data",
+    "train-scorer": "objnav_mj.perception.scorer_commands:train_scorer",
 }
 
 

@@ -72,6 +72,11 @@ VLM_BACKENDS: dict[str, BackendEntry] = _table(
     BackendEntry(
         "prior", "offline co-occurrence scorer, not a VLM", "objnav_mj.vlm.factory:build_prior"
     ),
+    BackendEntry(
+        "learned",
+        "offline scorer trained on train houses to predict the oracle's scores, not a VLM",
+        "objnav_mj.vlm.factory:build_learned",
+    ),
     BackendEntry("uniform", "every action scores the same", "objnav_mj.vlm.factory:build_uniform"),
     BackendEntry("openai", "any OpenAI-compatible server", "objnav_mj.vlm.factory:build_openai"),
     BackendEntry("hf", "local transformers LLaVA-NeXT", "objnav_mj.vlm.factory:build_hf"),

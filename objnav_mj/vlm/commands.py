@@ -15,7 +15,7 @@ from objnav_mj.vlm.server_limits import ServerLimits
 @click.command("serve-vlm")
 @click.option(
     "--backend",
-    type=click.Choice(["prior", "uniform", "openai", "hf", "replay"]),
+    type=click.Choice(["prior", "learned", "uniform", "openai", "hf", "replay"]),
     default="prior",
     show_default=True,
     help="What answers the requests.",

@@ -40,6 +40,13 @@ def build_prior(config: VLMConfig) -> VLMBackend:
     )
 
 
+def build_learned(config: VLMConfig) -> VLMBackend:
+    """The learned offline scorer with the packaged ONNX model (docs/scorer.md)."""
+    from objnav_mj.vlm.backends.learned import LearnedBackend
+
+    return LearnedBackend()
+
+
 def build_uniform(config: VLMConfig) -> VLMBackend:
     """Every action scores the same (a control without information)."""
     from objnav_mj.vlm.backends.uniform import UniformBackend
