@@ -4,7 +4,10 @@ Features come from `objnav_mj.vlm.scorer_features.context_features` (what the ba
 Houses are split, not samples: the last `holdout_houses` house seeds of the data set pick the
 best epoch and give the card's held-out figures, so no held-out query shares a house with a
 training one. Training samples are doubled by the left-right mirror. The exported graph holds
-the input normalisation and the output sigmoid, so the backend only computes features.
+the input normalisation and the output sigmoid, so the backend only computes features; the
+card's `stretch` (the oracle's centred spread over the network's, on the held-out houses)
+widens the answered scores to the oracle's spread, since a regression to the mean is narrower
+and the frontier choice compares values against absolute margins.
 Held-out figures set the model beside the `prior` scorer on the same queries: the correlation
 of each query's centred scores (which way is better, the part that ranks frontiers) with the
 oracle's, and how often the best-scored way is the oracle's best.
@@ -107,6 +110,11 @@ def agreement(pred: np.ndarray, truth: np.ndarray) -> dict[str, float]:
     }
 
 
+def centred_std(scores: np.ndarray) -> float:
+    """Spread of each query's scores around its own mean (what orders the ways)."""
+    return float((scores - scores.mean(1, keepdims=True)).std())
+
+
 def prior_scores(samples: list[Sample]) -> np.ndarray:
     """The packaged `prior` scorer's four scores on the same queries (its noise off)."""
     from objnav_mj.vlm.backends.prior import PriorBackend
@@ -187,10 +195,15 @@ def train_scorer(data_dir: Path, out_path: Path, cfg: ScorerTrainConfig) -> dict
             "house_seeds": [int(seeds[0]), int(seeds[-1]), int(seeds.size)],
             "holdout_house_seeds": [int(s) for s in seeds[-cfg.holdout_houses :]],
         },
+        "stretch": round(centred_std(yh) / max(centred_std(pred), 1e-6), 3),
         "best_epoch": best[1],
         "holdout_mse_by_epoch": history,
         "holdout": {
             "mse": round(best[0], 6),
+            "centred_std": {
+                "oracle": round(centred_std(yh), 4),
+                "learned": round(centred_std(pred), 4),
+            },
             "mse_constant": round(float(np.mean((yt.mean(0) - yh) ** 2)), 6),
             "learned": agreement(pred, yh),
             "prior": agreement(prior_scores(held), yh),

@@ -73,7 +73,9 @@ def test_train_export_load(data_dir: Path, tmp_path: Path):
         VLMRequest(prompt="p", context=context_from_dict(samples[0].context))
     )
     parsed = parse_response(reply.text)
-    assert parsed.ok and parsed.raw_scores["forward"] == pytest.approx(float(pred[0, 0]), abs=0.005)
+    stretched = np.clip(0.5 + card["stretch"] * (pred[0, 0] - 0.5), 0.0, 1.0)
+    assert card["stretch"] > 0
+    assert parsed.ok and parsed.raw_scores["forward"] == pytest.approx(float(stretched), abs=0.005)
 
 
 def test_train_scorer_cli_rejects_bad_input(data_dir: Path, tmp_path: Path):

@@ -144,3 +144,18 @@ def test_features_turn_with_the_agent():
     assert np.array_equal(context_features(turned, spec), f)
     ctx.agent_heading = math.pi / 2
     assert not np.array_equal(context_features(ctx, spec), f)
+
+
+def test_the_learned_backend_runs_without_torch():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from objnav_mj.vlm import VLMConfig, VLMRequest, make_backend\n"
+        "b = make_backend(VLMConfig(backend='learned'))\n"
+        "b.complete(VLMRequest(prompt='p'))\n"
+        "print('torch' in sys.modules, 'objnav_mj.sim' in sys.modules)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False False"

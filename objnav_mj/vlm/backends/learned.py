@@ -39,6 +39,7 @@ class ScorerCard:
     categories: tuple[str, ...]
     feature_names: tuple[str, ...]
     model: str
+    stretch: float = 1.0  # scores answered: 0.5 + stretch * (network output - 0.5), clipped
 
     @classmethod
     def load(cls, path: Path) -> ScorerCard:
@@ -49,6 +50,7 @@ class ScorerCard:
                 categories=tuple(str(c) for c in raw["categories"]),
                 feature_names=tuple(str(n) for n in raw["feature_names"]),
                 model=str(raw.get("model", "learned-scorer")),
+                stretch=float(raw.get("stretch", 1.0)),
             )
         except (OSError, ValueError, KeyError, TypeError) as exc:
             raise VLMError(f"{path}: bad scorer card ({short_repr(exc)})") from exc
@@ -94,8 +96,10 @@ class LearnedScorer:
         return self.session.run([OUTPUT_NAME], {INPUT_NAME: x})[0]
 
     def scores(self, context: PerceptionContext) -> dict[str, float]:
-        """The four scores of one context."""
+        """The four scores of one context, their spread around 0.5 widened by the card's
+        `stretch` (a regression to the oracle's mean is narrower than the oracle's answers)."""
         out = self.predict(context_features(context, self.spec)[None])[0]
+        out = np.clip(0.5 + self.card.stretch * (out - 0.5), 0.0, 1.0)
         return {k: float(v) for k, v in zip(SCORE_KEYS, out, strict=True)}
 
 
