@@ -61,7 +61,8 @@ def build_scorer_data(
 @click.option("--epochs", type=int, default=60, show_default=True)
 @click.option("--lr", type=float, default=1e-3, show_default=True)
 @click.option("--hidden", type=int, default=128, show_default=True)
-@click.option("--weight-decay", type=float, default=1e-4, show_default=True)
+@click.option("--weight-decay", type=float, default=1e-2, show_default=True)
+@click.option("--dropout", type=float, default=0.3, show_default=True)
 @click.option("--holdout-houses", type=int, default=15, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
 def train_scorer(
@@ -71,6 +72,7 @@ def train_scorer(
     lr: float,
     hidden: int,
     weight_decay: float,
+    dropout: float,
     holdout_houses: int,
     seed: int,
 ) -> None:
@@ -85,6 +87,7 @@ def train_scorer(
         lr=lr,
         hidden=hidden,
         weight_decay=weight_decay,
+        dropout=dropout,
         holdout_houses=holdout_houses,
         seed=seed,
     )

@@ -45,23 +45,29 @@ class ScorerTrainConfig:
     epochs: int = 60
     batch_size: int = 256
     lr: float = 1e-3
-    weight_decay: float = 1e-4
+    weight_decay: float = 1e-2
     hidden: int = 128
+    dropout: float = 0.3
     holdout_houses: int = 15
     seed: int = 0
     threads: int = 1
 
 
 class ScorerNet(torch.nn.Module):
-    """Normalise -> MLP (two hidden ReLU layers) -> sigmoid: the four scores in [0, 1]."""
+    """Normalise -> MLP (two hidden ReLU layers, dropout in training) -> sigmoid: the four
+    scores in [0, 1]."""
 
-    def __init__(self, size: int, hidden: int, mean: np.ndarray, std: np.ndarray) -> None:
+    def __init__(
+        self, size: int, hidden: int, mean: np.ndarray, std: np.ndarray, dropout: float = 0.0
+    ) -> None:
         super().__init__()
         self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
         self.register_buffer("std", torch.as_tensor(std, dtype=torch.float32))
         self.net = torch.nn.Sequential(
+            torch.nn.Dropout(dropout),
             torch.nn.Linear(size, hidden),
             torch.nn.ReLU(),
+            torch.nn.Dropout(dropout),
             torch.nn.Linear(hidden, hidden // 2),
             torch.nn.ReLU(),
             torch.nn.Linear(hidden // 2, len(SCORE_KEYS)),
@@ -139,7 +145,7 @@ def train_scorer(data_dir: Path, out_path: Path, cfg: ScorerTrainConfig) -> dict
     xt = np.concatenate([x[tr], x[tr][:, spec.mirror_index]])
     yt = np.concatenate([y[tr], mirror_labels(y[tr])])
     mean, std = xt.mean(0), xt.std(0) + 1e-3
-    net = ScorerNet(spec.size, cfg.hidden, mean, std)
+    net = ScorerNet(spec.size, cfg.hidden, mean, std, cfg.dropout)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     xt_t, yt_t = torch.from_numpy(xt), torch.from_numpy(yt)
     xh_t, yh = torch.from_numpy(x[ho]), y[ho]
