@@ -107,6 +107,7 @@ class LearnedBackend:
     """The learned scorer answering in the Full-CoT format (not a VLM)."""
 
     name = LEARNED_NAME
+    reads_images = False  # it reads the PerceptionContext, never pixels
 
     def __init__(self, model_path: Path | None = None) -> None:
         self.scorer = LearnedScorer(model_path)
