@@ -5,7 +5,9 @@
     python scripts/check_reference_results.py --runs val_v1   # or another split's runs
 
 Reports: `objnav-bench report` on every committed run directory under results/ must rewrite its
-report/ files byte for byte, and `objnav-bench compare` the split's summary.md / compare.*.
+report/ files byte for byte, and `objnav-bench compare` every committed comparison (a directory
+with summary.md and compare.csv: a split's, detectors/<agent>/, storey_presets/ ...) its
+summary.md, compare.* and paired.* (`--write-comparisons` rewrites them in place instead).
 Runs (--runs [SPLIT]): `objnav-bench run` with each results/SPLIT/<agent>/config.yaml (mini_v1
 unless named) must give the same records (every field except the timing ones, compared
 exactly; file order may differ because workers finish in any order). Exits 1 listing every
@@ -30,6 +32,7 @@ from objnav_mj.bench.records import NONDETERMINISTIC_FIELDS  # noqa: E402
 from objnav_mj.cli import main  # noqa: E402
 
 COMPARE_FILES = ("summary.md", "compare.csv", "compare.tex")
+PAIRED_FILES = ("paired.csv", "paired.tex")
 
 
 def _invoke(args: list[str]) -> None:
@@ -58,14 +61,53 @@ def check_reports(results: Path, tmp: Path) -> list[str]:
         _invoke(["report", str(run_dir), "--out", str(out)])
         names = sorted(p.name for p in report.iterdir())
         problems += _same_files(report, out, names)
-    for split_dir in sorted(p for p in results.iterdir() if (p / "summary.md").exists()):
-        title = (split_dir / "summary.md").read_text().splitlines()[0].removeprefix("# ")
-        agents = ("full", "frontier", "random", "oracle")  # the order the compare was written in
-        runs = [str(split_dir / a) for a in agents if (split_dir / a).is_dir()]
-        out = tmp / split_dir.name / "compare"
-        _invoke(["compare", *runs, "--out", str(out), "--title", title])
-        problems += _same_files(split_dir, out, list(COMPARE_FILES))
+    for target, title, runs in comparisons(results):
+        out = tmp / target.relative_to(results) / "compare"
+        _invoke(["compare", *map(str, runs), "--out", str(out), "--title", title])
+        problems += _same_files(target, out, _compare_files(target))
     return problems
+
+
+def _compare_files(target: Path) -> list[str]:
+    return [*COMPARE_FILES, *(n for n in PAIRED_FILES if (target / n).exists())]
+
+
+def _run_dir(comparison: Path, label: str, results: Path) -> Path:
+    """The run directory a comparison's label names: `label/` beside the comparison or in one
+    of its parents up to results/ (detectors/full/ compares ../../full and ../../full_gt_noisy)."""
+    for parent in (comparison, *comparison.parents):
+        if (parent / label / "episodes.jsonl").is_file():
+            return parent / label
+        if parent == results:
+            break
+    raise SystemExit(f"{comparison}: no run directory {label!r} beside it or above it")
+
+
+def comparisons(results: Path) -> list[tuple[Path, str, list[Path]]]:
+    """(directory, title, runs in the order compared) of every committed comparison: the
+    order is paired.csv's (its first run minus each `vs`), else compare.csv's rows."""
+    import pandas as pd
+
+    found = []
+    for summary in sorted(results.rglob("summary.md")):
+        target = summary.parent
+        if target.name == "report" or not (target / "compare.csv").is_file():
+            continue
+        if (target / "paired.csv").is_file():
+            paired = pd.read_csv(target / "paired.csv")
+            labels = [str(paired["run"].iloc[0]), *map(str, paired["vs"])]
+        else:
+            labels = [str(x) for x in pd.read_csv(target / "compare.csv")["run"]]
+        title = summary.read_text().splitlines()[0].removeprefix("# ")
+        found.append((target, title, [_run_dir(target, lab, results) for lab in labels]))
+    return found
+
+
+def write_comparisons(results: Path) -> None:
+    """Rewrite every committed comparison in place from the records (after a table change)."""
+    for target, title, runs in comparisons(results):
+        _invoke(["compare", *map(str, runs), "--out", str(target), "--title", title])
+        print(f"rewrote {target.relative_to(results)}")
 
 
 def _records(path: Path) -> dict[str, dict]:
@@ -126,7 +168,15 @@ def main_cli() -> int:
     )
     parser.add_argument("--workers", type=int, default=2, help="worker processes for --runs")
     parser.add_argument("--results", type=Path, default=ROOT / "results")
+    parser.add_argument(
+        "--write-comparisons",
+        action="store_true",
+        help="rewrite every committed comparison from the records instead of checking it",
+    )
     args = parser.parse_args()
+    if args.write_comparisons:
+        write_comparisons(args.results)
+        return 0
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
         problems = check_reports(args.results, tmp)

@@ -21,7 +21,12 @@ import pandas as pd
 
 from objnav_mj.bench.failures import PAPER_MODES, FailureMode
 from objnav_mj.bench.record_model import GROUPINGS, SUMMARY_COLUMNS, SummaryColumn
-from objnav_mj.bench.stats import bootstrap_mean_interval, paired_difference, wilson_interval
+from objnav_mj.bench.stats import (
+    bootstrap_mean_interval,
+    minimum_detectable_difference,
+    paired_difference,
+    wilson_interval,
+)
 from objnav_mj.bench.step_timing import timing_table
 
 
@@ -160,9 +165,14 @@ def compare_table(runs: Sequence[RunResult]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+MDE_COLUMN = "SPL_mde80"
+"""Paired table column: the smallest SPL difference (points) its episodes detect at 80% power."""
+
+
 def paired_table(runs: Sequence[RunResult]) -> pd.DataFrame:
     """One row per run after the first: the first run's SPL and SR minus that run's, in
-    points, over the episodes both ran, with paired bootstrap 95% intervals."""
+    points, over the episodes both ran, with paired bootstrap 95% intervals, and the smallest
+    SPL difference those episodes could detect at 80% power (`MDE_COLUMN`)."""
     if len(runs) < 2:
         raise ValueError("a paired comparison needs at least two runs")
     first = runs[0]
@@ -180,6 +190,8 @@ def paired_table(runs: Sequence[RunResult]) -> pd.DataFrame:
             b = [float(other[e][metric]) for e in common]
             mean, lo, hi = paired_difference(a, b)
             row.update({column: 100 * mean, f"{column}_lo": 100 * lo, f"{column}_hi": 100 * hi})
+            if metric == "spl":
+                row[MDE_COLUMN] = 100 * minimum_detectable_difference(a, b)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -272,6 +284,7 @@ UNITS = {
     "SPL_diff 95% CI": "SPL diff 95% CI",
     "SR_diff": "SR diff (points)",
     "SR_diff 95% CI": "SR diff 95% CI",
+    "SPL_mde80": "SPL MDE, 80% power (points)",
 }
 """Column headers with units, as the paper's tables."""
 

@@ -4,7 +4,9 @@ SR is a binomial proportion: Wilson score interval (scipy's `binomtest`). SPL is
 of a skewed per-episode score: percentile bootstrap with a fixed seed (scipy's `bootstrap`), so
 the same records always give the same interval. Two runs on the same episodes are compared
 by the per-episode differences (a paired bootstrap): episode difficulty, which dominates the
-spread of either run alone, cancels out.
+spread of either run alone, cancels out. `minimum_detectable_difference` says how small a
+paired difference that many episodes could show at all (80% power, the normal approximation
+of a two-sided paired test).
 """
 
 from __future__ import annotations
@@ -66,3 +68,19 @@ def paired_difference(
     d = x - y
     lo, hi = bootstrap_mean_interval(d, confidence, seed, n_resamples)
     return (float(d.mean()), lo, hi)
+
+
+def minimum_detectable_difference(
+    a: np.ndarray | list[float],
+    b: np.ndarray | list[float],
+    alpha: float = 0.05,
+    power: float = 0.8,
+) -> float:
+    """Smallest true mean difference a two-sided paired test at level `alpha` detects with
+    probability `power` on these episodes: (z_{1-alpha/2} + z_{power}) * sd(a - b) / sqrt(n),
+    with the spread of the observed differences; nan for fewer than two episodes."""
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    if d.size < 2:
+        return float("nan")
+    z = stats.norm.ppf(1.0 - alpha / 2.0) + stats.norm.ppf(power)
+    return float(z * d.std(ddof=1) / np.sqrt(d.size))

@@ -11,7 +11,11 @@ from click.testing import CliRunner
 
 from objnav_mj.bench.commands import compare
 from objnav_mj.bench.report import RunResult, paired_table, to_markdown
-from objnav_mj.bench.stats import bootstrap_mean_interval, paired_difference
+from objnav_mj.bench.stats import (
+    bootstrap_mean_interval,
+    minimum_detectable_difference,
+    paired_difference,
+)
 
 RESULTS = Path(__file__).resolve().parents[2] / "results" / "mini_v1"
 
@@ -56,6 +60,26 @@ def test_paired_table_uses_the_common_episodes_only():
     assert "SPL diff (points)" in md and "+25.0" in md and " to " in md
     with pytest.raises(ValueError, match="two runs"):
         paired_table([first])
+
+
+def test_minimum_detectable_difference_follows_the_spread_and_the_count():
+    rng = np.random.default_rng(3)
+    a = rng.uniform(0, 1, 400)
+    b = a - 0.05 + rng.normal(0, 0.2, 400)
+    d = a - b
+    # (1.96 + 0.84) sd / sqrt(n): the normal-approximation paired power formula
+    assert minimum_detectable_difference(a, b) == pytest.approx(
+        2.8016 * d.std(ddof=1) / np.sqrt(400), rel=1e-3
+    )
+    # four times the episodes halve it; a constant shift (no spread) detects any difference
+    assert minimum_detectable_difference(a[:100], b[:100]) > 1.7 * minimum_detectable_difference(
+        a, b
+    )
+    assert minimum_detectable_difference(a, a - 0.1) == pytest.approx(0.0, abs=1e-12)
+    assert np.isnan(minimum_detectable_difference([1.0], [0.0]))
+    row = paired_table([RunResult("x", _records(list(a))), RunResult("y", _records(list(b)))])
+    assert row["SPL_mde80"].iloc[0] == pytest.approx(100 * minimum_detectable_difference(a, b))
+    assert "SPL MDE, 80% power (points)" in to_markdown(row)
 
 
 def test_compare_command_prints_and_writes_the_paired_table(tmp_path):
