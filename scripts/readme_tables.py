@@ -47,6 +47,8 @@ ROWS = (
     Row("val", "random_gt_noisy", "random"),
     Row("val", "full_storeys_gt_noisy", "full_storeys"),
     Row("val", "frontier_storeys_gt_noisy", "frontier_storeys"),
+    Row("val", "oracle_ranked_storeys_gt_noisy", "oracle_ranked_storeys (privileged ceiling)"),
+    Row("val", "full_storeys_oracle_gt_noisy", "full_storeys, `--vlm oracle` (privileged)"),
     Row("val_v1", "full", "full (paper agent, `prior` scorer)"),
     Row("val_v1", "frontier", "frontier (nearest frontier, no VLM)"),
     Row("val_v1", "random", "random (random walk + detector)"),
