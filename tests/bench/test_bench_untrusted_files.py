@@ -254,6 +254,20 @@ def test_show_episode_with_a_bombed_step_file_is_one_line(run_dir):
     _one_line_exit_2(_cli("show", "episode", str(run_dir), "e1"), "decompresses to more than")
 
 
+def test_report_html_with_a_bombed_step_file_is_one_line(run_dir):
+    """The page needs the episode's picture: a refused step file is bad input (exit 2), not a
+    page with a hole; a missing one (save_steps=false) is only a note on the page."""
+    _bomb_step_file(run_dir, "e1", records_mod.MAX_STEP_FILE_BYTES // (1 << 20) + 1)
+    res = _cli("report", str(run_dir), "--html")
+    assert res.exit_code == 2, res.output
+    errors = [line for line in res.stderr.splitlines() if line.startswith("error: ")]
+    assert (
+        len(errors) == 1 and "e1.json.gz" in errors[0] and "decompresses to more than" in errors[0]
+    )
+    assert "Traceback" not in res.output
+    assert (run_dir / "report" / "summary.md").is_file()  # the tables written first are kept
+
+
 def test_a_step_file_symlink_is_not_followed(tmp_path, run_dir):
     outside = _outside(tmp_path) / "e1.json.gz"
     outside.write_bytes(gzip.compress(b'{"steps": []}'))

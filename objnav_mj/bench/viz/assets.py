@@ -48,7 +48,7 @@ def episode_assets(
     run_dir: Path, episode_id: str, draw: bool = True, video: bool = False
 ) -> EpisodeAssets:
     """The episode's picture + thumbnail (drawn when missing or stale) and video (if any)."""
-    from objnav_mj.bench.records import step_file_path
+    from objnav_mj.bench.records import RecordsError, step_file_path
     from objnav_mj.errors import ObjnavError
 
     out = viz_dir(run_dir)
@@ -70,6 +70,8 @@ def episode_assets(
                 from objnav_mj.bench.viz.video import write_video
 
                 write_video(view, mp4)
+        except RecordsError:
+            raise  # a step file refused as untrusted (too big, a bomb, a link) is bad input
         except (ObjnavError, OSError) as exc:
             problem = str(exc).splitlines()[0]
             log.warning("%s: no picture for %s: %s", run_dir, episode_id, problem)
