@@ -37,9 +37,13 @@ def _flat_agent(path: Path) -> dict:
     return yaml.safe_load(path.read_text())["config"]["agent"]
 
 
-def test_committed_configs_found_and_flat():
+def test_committed_configs_found_in_both_forms():
+    """The committed runs hold flat configs (made before the sections) and sectioned ones (made
+    since): the test below loads both."""
     assert len(COMMITTED) >= 20
-    assert all("stop_radius_m" in _flat_agent(p) for p in COMMITTED if "oracle" not in str(p))
+    flat = [p for p in COMMITTED if "stop_radius_m" in _flat_agent(p)]
+    sectioned = [p for p in COMMITTED if "stop_radius_m" in _flat_agent(p).get("goal", {})]
+    assert len(flat) >= 10 and sectioned
 
 
 @pytest.mark.parametrize("path", COMMITTED, ids=lambda p: str(p.relative_to(RESULTS)))

@@ -20,13 +20,14 @@ EPISODE = """
 import json, sys
 from objnav_mj.bench.config import build_run_config
 from objnav_mj.bench.episode import EpisodeWorker, resolve_data_paths
+from objnav_mj.bench.records import deterministic_view
 from objnav_mj.episodes.schema import load_episodes
 cfg = build_run_config(None, {"split": "mini", "agent.variant": "frontier"},
                        ["sim.max_steps=40", "sim.width=320", "sim.height=240"])
 episode = load_episodes(resolve_data_paths(cfg)[0])[0]
 worker = EpisodeWorker(cfg, sys.argv[1])
 record = worker.run(episode)
-print(json.dumps({k: v for k, v in record.items() if k != "wall_time_s"}, sort_keys=True))
+print(json.dumps(deterministic_view(record), sort_keys=True))
 """
 
 
@@ -36,6 +37,7 @@ def _available(backend: str) -> bool:
 
 def _run_episode(backend: str, out_dir) -> tuple[dict, str]:
     env = {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
+    out_dir.mkdir(parents=True, exist_ok=True)  # the run directory (the runner makes it)
     proc = subprocess.run(
         [sys.executable, "-c", EPISODE, str(out_dir)],
         env=env,
