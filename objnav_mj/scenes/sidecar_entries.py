@@ -50,17 +50,16 @@ def object_entry(inst: ObjectInstance, **extra: int) -> SceneObject:
     )
 
 
-def metadata_v1(
-    version: str, seed: int, plan: FloorPlan, objects: list[ObjectInstance]
+def _metadata(
+    version: str,
+    seed: int,
+    plan: FloorPlan,
+    rooms: list[Room],
+    objects: list[SceneObject],
+    **extra: object,
 ) -> SceneMetadata:
-    """The v1 sidecar of generator `version` (one storey; numbers rounded)."""
+    """The fields every version's sidecar has (bounds from the plan, doors), `extra` on top."""
     b = plan.bounds
-    rooms = [
-        Room(id=r.id, type=r.type, polygon=[(rounded(x), rounded(y)) for x, y in r.rect.polygon()])
-        for r in plan.rooms
-    ]
-    doors = door_entries(plan.doors)
-    objs = [object_entry(inst) for inst in objects]
     return SceneMetadata(
         generator_version=version,
         seed=seed,
@@ -68,9 +67,22 @@ def metadata_v1(
         bounds_min=(rounded(b.x0), rounded(b.y0)),
         bounds_max=(rounded(b.x1), rounded(b.y1)),
         rooms=rooms,
-        doors=doors,
-        objects=objs,
+        doors=door_entries(plan.doors),
+        objects=objects,
+        **extra,
     )
+
+
+def metadata_v1(
+    version: str, seed: int, plan: FloorPlan, objects: list[ObjectInstance]
+) -> SceneMetadata:
+    """The v1 sidecar of generator `version` (one storey; numbers rounded)."""
+    rooms = [
+        Room(id=r.id, type=r.type, polygon=[(rounded(x), rounded(y)) for x, y in r.rect.polygon()])
+        for r in plan.rooms
+    ]
+    objs = [object_entry(inst) for inst in objects]
+    return _metadata(version, seed, plan, rooms, objs)
 
 
 def metadata_v2(
@@ -78,7 +90,6 @@ def metadata_v2(
 ) -> SceneMetadata:
     """The v2 sidecar of generator `version`: storeys, stairs, per-room and per-object storey
     (numbers rounded)."""
-    b = plan.bounds
     storey_of = {r.id: r.storey for r in plan.rooms}
     rooms = [
         Room(
@@ -89,17 +100,13 @@ def metadata_v2(
         )
         for r in plan.rooms
     ]
-    doors = door_entries(plan.doors)
     objs = [object_entry(inst, storey=storey_of[inst.placed.room_id]) for inst in objects]
-    return SceneMetadata(
-        generator_version=version,
-        seed=seed,
-        floor_z=0.0,
-        bounds_min=(rounded(b.x0), rounded(b.y0)),
-        bounds_max=(rounded(b.x1), rounded(b.y1)),
-        rooms=rooms,
-        doors=doors,
-        objects=objs,
+    return _metadata(
+        version,
+        seed,
+        plan,
+        rooms,
+        objs,
         storeys=[
             Storey(index=k, floor_z=rounded(k * STOREY_HEIGHT)) for k in range(plan.n_storeys)
         ],
