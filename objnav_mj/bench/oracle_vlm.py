@@ -22,7 +22,7 @@ import numpy as np
 
 from objnav_mj.constants import SCORE_KEYS
 from objnav_mj.sim.ground_truth import EpisodeTruth
-from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
+from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import VLMReply, VLMRequest
 from objnav_mj.vlm.config import VLMConfig
 
@@ -103,14 +103,7 @@ class OracleBackend:
             f"Going this way brings the agent nearest to {goal} (true geodesic).",
             scores,
         )
-        return VLMReply(
-            text=text,
-            latency_s=time.perf_counter() - t0,
-            prompt_tokens=word_count(request.prompt),
-            completion_tokens=word_count(text),
-            backend=self.name,
-            model=self.model,
-        )
+        return text_reply(request, text, t0, self.name, self.model)
 
 
 def build_oracle(config: VLMConfig, truth: EpisodeTruth) -> OracleBackend:

@@ -6,6 +6,9 @@ path as a real VLM's.
 
 from __future__ import annotations
 
+import time
+
+from objnav_mj.vlm.base import VLMReply, VLMRequest
 from objnav_mj.vlm.prompts import target_name
 
 ACTION_WORDS = {
@@ -52,3 +55,16 @@ def full_cot_answer(
 def word_count(text: str) -> int:
     """Token figure the offline backends report (whitespace words, not model tokens)."""
     return len(text.split())
+
+
+def text_reply(request: VLMRequest, text: str, t0: float, backend: str, model: str) -> VLMReply:
+    """An offline backend's reply: its text, the time since `t0` (perf_counter) and whitespace
+    word counts as token figures; one place, so every offline backend reports them alike."""
+    return VLMReply(
+        text=text,
+        latency_s=time.perf_counter() - t0,
+        prompt_tokens=word_count(request.prompt),
+        completion_tokens=word_count(text),
+        backend=backend,
+        model=model,
+    )

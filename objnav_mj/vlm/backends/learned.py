@@ -21,7 +21,7 @@ import numpy as np
 
 from objnav_mj.constants import SCORE_KEYS
 from objnav_mj.errors import short_repr
-from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
+from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.scorer_features import FeatureSpec, context_features
 
@@ -138,11 +138,4 @@ class LearnedBackend:
             reason,
             scores,
         )
-        return VLMReply(
-            text=text,
-            latency_s=time.perf_counter() - t0,
-            prompt_tokens=word_count(request.prompt),
-            completion_tokens=word_count(text),
-            backend=self.name,
-            model=self.model,
-        )
+        return text_reply(request, text, t0, self.name, self.model)

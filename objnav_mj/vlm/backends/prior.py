@@ -29,7 +29,7 @@ from objnav_mj.errors import format_validation_error
 from objnav_mj.safe_io import read_regular
 from objnav_mj.safe_yaml import load_yaml_text
 from objnav_mj.seeding import stable_hash
-from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
+from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.map_image import OBSTACLE, STAIRS
 from objnav_mj.vlm.prompts import action_phrase, target_name
@@ -527,11 +527,4 @@ class PriorBackend:
                 j.action_reason,
                 None if j.format_error else j.scores,
             )
-        return VLMReply(
-            text=text,
-            latency_s=time.perf_counter() - t0,
-            prompt_tokens=word_count(request.prompt),
-            completion_tokens=word_count(text),
-            backend=self.name,
-            model=self.model,
-        )
+        return text_reply(request, text, t0, self.name, self.model)

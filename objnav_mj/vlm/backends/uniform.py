@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 
 from objnav_mj.constants import SCORE_KEYS
-from objnav_mj.vlm.backends.answer_text import full_cot_answer, word_count
+from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import VLMReply, VLMRequest
 
 UNIFORM_SCORE = 0.25
@@ -33,11 +33,4 @@ class UniformBackend:
             "All actions are scored equally.",
             {a: UNIFORM_SCORE for a in SCORE_KEYS},
         )
-        return VLMReply(
-            text=text,
-            latency_s=time.perf_counter() - t0,
-            prompt_tokens=word_count(request.prompt),
-            completion_tokens=word_count(text),
-            backend=self.name,
-            model=self.model,
-        )
+        return text_reply(request, text, t0, self.name, self.model)
