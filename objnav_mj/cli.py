@@ -38,6 +38,8 @@ TOP_COMMANDS = {
     "tune-detector": "objnav_mj.perception.commands:tune_detector",
     "build-scorer-data": "objnav_mj.perception.scorer_commands:build_scorer_data",
     "train-scorer": "objnav_mj.perception.scorer_commands:train_scorer",
+    "build-frontier-data": "objnav_mj.perception.frontier_commands:build_frontier_data",
+    "train-frontier-prior": "objnav_mj.perception.frontier_commands:train_frontier_prior",
 }
 
 

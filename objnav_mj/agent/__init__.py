@@ -6,11 +6,13 @@ Sees only `objnav_mj.types.Observation`; talks to a VLM only through
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from objnav_mj.agent.config import AgentConfig, AgentConfigError, DetectorConfig
 from objnav_mj.agent.detector import Detector, SemanticDetector, make_detector
 from objnav_mj.agent.exploration import FrontierCost
+from objnav_mj.agent.frontier_prior import load_frontier_prior
 from objnav_mj.agent.policy import Agent
 from objnav_mj.agent.records import StepRecord
 from objnav_mj.variants import AGENT_VARIANTS
@@ -58,4 +60,8 @@ def make_agent(
             send_map=config.use_map_image,
             build_images=build_images,
         )
-    return Agent(config, client, detector or make_detector(config.detector), frontier_cost)
+    prior = None
+    if config.variant == "full" and config.exploration.frontier_prior == "learned":
+        path = config.exploration.prior_model_path
+        prior = load_frontier_prior(None if path is None else Path(path))
+    return Agent(config, client, detector or make_detector(config.detector), frontier_cost, prior)

@@ -249,6 +249,22 @@ class ExplorationConfig(AgentSection):
         2.0, ge=0, description="patrol targets are at least this far (geodesic) from the agent"
     )
     patrol_reached_m: float = Field(0.5, gt=0, description="a patrol target this close is done")
+    frontier_prior: Literal["none", "learned"] = Field(
+        "none",
+        description="full agent: rank frontiers by path + the learned prior's metres to go",
+    )
+    prior_model_path: str | None = Field(
+        None, description="ONNX file of the learned frontier prior; None: packaged"
+    )
+    prior_weight: float = Field(
+        1.0, ge=0, le=10, description="weight of the prior's predicted metres to go"
+    )
+    value_weight_m: float = Field(
+        0.0, ge=0, le=100, description="metres a value-map value of 1 (vs 0.5) is worth"
+    )
+    prior_hysteresis_m: float = Field(
+        0.5, ge=0, le=20, description="the current waypoint is kept unless beaten by this"
+    )
 
 
 class PlannerConfig(AgentSection):

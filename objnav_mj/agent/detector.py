@@ -44,6 +44,7 @@ class DetectionInfo:
     pixel_area: int
     distance: float  # median depth of the mask, metres; nan when no valid depth
     region: str  # image third of the mask's centroid: left | center | right
+    column: float = float("nan")  # image column of the mask's centroid, full-resolution pixels
 
     @property
     def category(self) -> str:
@@ -185,4 +186,6 @@ def _describe(det: Detection, strided_depth: np.ndarray, stride: int) -> Detecti
     w = m.shape[1]
     cx = float(cols.mean()) if cols.size else w / 2.0
     region = "left" if cx < w / 3.0 else ("right" if cx >= 2.0 * w / 3.0 else "center")
-    return DetectionInfo(detection=det, pixel_area=area, distance=dist, region=region)
+    return DetectionInfo(
+        detection=det, pixel_area=area, distance=dist, region=region, column=(cx + 0.5) * stride
+    )

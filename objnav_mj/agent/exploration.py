@@ -24,6 +24,12 @@ from collections.abc import Callable
 import numpy as np
 
 from objnav_mj.agent.config import AgentConfigError
+from objnav_mj.agent.frontier_features import (
+    FrontierFeatureSpec,
+    SelectionView,
+    frontier_features,
+)
+from objnav_mj.agent.frontier_prior import FrontierPrior
 from objnav_mj.agent.frontiers import Frontier
 from objnav_mj.agent.geometry import dominant_orientation
 from objnav_mj.agent.mapping import STAIRS_DOWN, STAIRS_UP
@@ -44,6 +50,9 @@ from objnav_mj.constants import wrap_angle
 from objnav_mj.types import Action
 
 TURNS = (Action.TURN_LEFT, Action.TURN_RIGHT)
+
+FrontierLog = Callable[[list[Frontier], np.ndarray], None]
+"""Data-builder hook: (the ranked frontiers, their features) at every selection."""
 
 FrontierCost = Callable[[np.ndarray], np.ndarray]
 """Frontier-ranking hook: (N, 2) points in the agent's frame (its GPS x, y) -> (N,) metres
@@ -78,9 +87,31 @@ class FrontierExploration(ExplorationStrategy):
         # feet of the side flights marked so far, per storey: each is marked once, so blocked
         # steps that map its strip's obstacles later are not wiped by marking it again
         self.side_feet: dict[int, list[tuple[float, float]]] = {}
+        self.heading = 0.0  # the pose at the current step (the frontier features read it)
+        self._gps = np.zeros(2)
+        self.on_ranked: FrontierLog | None = None  # a data builder's hook; None when running
 
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         """Set each frontier's `value` (higher = more promising); default: all equal."""
+
+    def features(self, frontiers: list[Frontier], grid: PlanGrid) -> np.ndarray:
+        """`frontier_features` of this selection, over the agent's sighting vocabulary."""
+        st = self.state
+        sight = st.sightings
+        view = SelectionView(
+            target=st.memory.target,
+            gps=np.asarray(self._gps, np.float64),
+            heading=self.heading,
+            storey=st.storey,
+            storeys_visited=len(st.visited_storeys),
+            step=st.step,
+            sightings=sight,
+        )
+        return frontier_features(frontiers, grid, view, self.feature_spec())
+
+    def feature_spec(self) -> FrontierFeatureSpec:
+        """The feature spec of this strategy's features (the sighting vocabulary's)."""
+        return FrontierFeatureSpec(self.state.sightings.categories)
 
     def choose(self, frontiers: list[Frontier]) -> Frontier | None:
         """SelectExplorationWaypoint over the ranked frontiers (tie margin, hysteresis)."""
@@ -91,6 +122,7 @@ class FrontierExploration(ExplorationStrategy):
     def act(self, gps: np.ndarray, heading: float, blocked: bool) -> Decision:
         st = self.state
         cfg, nav = st.config, st.navigator
+        self.heading, self._gps = float(heading), gps
         nav.since_plan += 1
         reached = (
             nav.waypoint is not None
@@ -131,6 +163,8 @@ class FrontierExploration(ExplorationStrategy):
             if not is_blacklisted(f.xy, nav.blacklist, cfg.exploration.blacklist_radius_m)
         ]
         self.rank(frontiers, grid)
+        if self.on_ranked is not None and frontiers:
+            self.on_ranked(frontiers, self.features(frontiers, grid))
         nav.num_frontiers = len(frontiers)
         chosen = self.choose(frontiers)
         if chosen is None:
@@ -439,6 +473,42 @@ class OracleRankedFrontier(FrontierExploration):
         return max(frontiers, key=lambda f: (f.value, -f.distance), default=None)
 
 
+class PriorRankedFrontier(ValueMapFrontier):
+    """The full agent with the learned frontier prior: the frontier minimising the path to it
+    plus `prior_weight` x the prior's predicted metres from it to the target, minus
+    `value_weight_m` x its value-map value above 0.5 (the VLM's say, in metres). The current
+    waypoint is kept unless another's total is shorter by `prior_hysteresis_m`."""
+
+    def __init__(self, state: EpisodeState, prior: FrontierPrior) -> None:
+        super().__init__(state)
+        self.prior = prior
+
+    def feature_spec(self) -> FrontierFeatureSpec:
+        return self.prior.spec
+
+    def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
+        if not frontiers:
+            return
+        super().rank(frontiers, grid)  # the value map's values (QueryValueMap)
+        cfg = self.state.config.exploration
+        rest = self.prior.remaining(self.features(frontiers, grid))
+        for f, r in zip(frontiers, rest, strict=True):
+            bonus = cfg.value_weight_m * (f.value - 0.5)
+            f.value = round(-(f.distance + cfg.prior_weight * float(r)) + bonus, 2)
+
+    def choose(self, frontiers: list[Frontier]) -> Frontier | None:
+        """The shortest total; the current waypoint's frontier unless beaten by the margin."""
+        best = max(frontiers, key=lambda f: (f.value, -f.distance), default=None)
+        previous = self.state.navigator.waypoint
+        if best is None or previous is None:
+            return best
+        same = min(frontiers, key=lambda f: math.dist(f.xy, previous))
+        cfg = self.state.config.exploration
+        if math.dist(same.xy, previous) > cfg.blacklist_radius_m + 0.5:
+            return best
+        return best if best.value > same.value + cfg.prior_hysteresis_m else same
+
+
 class RandomWalk(ExplorationStrategy):
     """Random walk with collision avoidance on the agent's own map."""
 
@@ -471,10 +541,14 @@ STRATEGIES: dict[str, type[ExplorationStrategy]] = {
 
 
 def make_strategy(
-    variant: str, state: EpisodeState, frontier_cost: FrontierCost | None = None
+    variant: str,
+    state: EpisodeState,
+    frontier_cost: FrontierCost | None = None,
+    frontier_prior: FrontierPrior | None = None,
 ) -> ExplorationStrategy:
     """The strategy object of a variant (a ValueError names the known ones); the privileged
-    `oracle_ranked` needs the caller's `frontier_cost`."""
+    `oracle_ranked` needs the caller's `frontier_cost`; `full` with a `frontier_prior` ranks
+    by it (PriorRankedFrontier)."""
     try:
         cls = STRATEGIES[variant]
     except KeyError:
@@ -487,4 +561,6 @@ def make_strategy(
                 "bench (objnav-bench run --agent oracle_ranked)"
             )
         return cls(state, frontier_cost)
+    if cls is ValueMapFrontier and frontier_prior is not None:
+        return PriorRankedFrontier(state, frontier_prior)
     return cls(state)

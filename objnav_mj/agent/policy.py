@@ -17,7 +17,14 @@ import numpy as np
 
 from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.detector import DetectionInfo, Detector, describe_all
-from objnav_mj.agent.exploration import TURNS, FrontierCost, make_strategy
+from objnav_mj.agent.exploration import (
+    TURNS,
+    FrontierCost,
+    FrontierExploration,
+    FrontierLog,
+    make_strategy,
+)
+from objnav_mj.agent.frontier_prior import FrontierPrior
 from objnav_mj.agent.goal_approach import GoalApproach
 from objnav_mj.agent.goal_memory import GoalMemory
 from objnav_mj.agent.mapping import ObstacleMap
@@ -25,6 +32,7 @@ from objnav_mj.agent.mode_machine import ModeMachine
 from objnav_mj.agent.modes import Decision, Mode
 from objnav_mj.agent.navigation import Navigator
 from objnav_mj.agent.records import StepRecord
+from objnav_mj.agent.sightings import Sightings
 from objnav_mj.agent.state import EpisodeState
 from objnav_mj.agent.storeys import StoreyMaps, elevation, storey_of
 from objnav_mj.agent.stuck import StuckDetector
@@ -52,11 +60,17 @@ class Agent:
         client: VLMClient | None,
         detector: Detector,
         frontier_cost: FrontierCost | None = None,
+        frontier_prior: FrontierPrior | None = None,
     ) -> None:
         self.config = config
         self.client = client
         self.detector = detector
         self.frontier_cost = frontier_cost  # privileged variants only (exploration.py)
+        self.frontier_prior = frontier_prior
+        self.sighting_categories: tuple[str, ...] = (
+            frontier_prior.spec.categories if frontier_prior is not None else ()
+        )
+        self.frontier_log: FrontierLog | None = None  # a data builder's hook (exploration.py)
         self.step_records: list[StepRecord] = []
         self.compute_ms: list[float] = []  # wall clock, VLM call excluded
         self.cpu_ms: list[float] = []  # process CPU time, VLM call excluded
@@ -86,10 +100,14 @@ class Agent:
             navigator=Navigator(cfg.planner),
             memory=GoalMemory(cfg, self.goal),
             stuck=StuckDetector(cfg),
+            sightings=Sightings(self.sighting_categories),
         )
+        strategy = make_strategy(cfg.variant, self.state, self.frontier_cost, self.frontier_prior)
+        if isinstance(strategy, FrontierExploration):
+            strategy.on_ranked = self.frontier_log
         self.machine = ModeMachine(
             self.state,
-            make_strategy(cfg.variant, self.state, self.frontier_cost),
+            strategy,
             GoalApproach(self.state),
             needs_vlm=self.client is not None and cfg.goal.goal_require_vlm,
         )
@@ -149,6 +167,8 @@ class Agent:
         )
         k_map = clock()
         dets = describe_all(self.detector.detect(obs, st.rng), obs.depth)
+        if st.sightings.categories:
+            st.sightings.add(st.storey, dets, self.intrinsics, gps, heading)
         network_ms = float(getattr(self.detector, "last_network_ms", 0.0))
         k_det = clock()
         vlm_s, exchange_id, vlm_found, vlm_cpu = 0.0, None, None, 0.0

@@ -15,6 +15,7 @@ from objnav_mj.agent.config import AgentConfig
 from objnav_mj.agent.goal_memory import GoalMemory
 from objnav_mj.agent.mapping import ObstacleMap
 from objnav_mj.agent.navigation import Navigator
+from objnav_mj.agent.sightings import Sightings
 from objnav_mj.agent.stuck import StuckDetector
 from objnav_mj.agent.value_map import ValueMap
 from objnav_mj.types import Action
@@ -36,6 +37,7 @@ class EpisodeState:
     storey: int = 0  # relative to the start storey (objnav_mj.agent.storeys)
     visited_storeys: set[int] = field(default_factory=lambda: {0})
     standing: float = 0.0  # feet above the current storey's floor (a tread's height on stairs)
+    sightings: Sightings = field(default_factory=lambda: Sightings(()))
 
     @property
     def on_flight(self) -> bool:

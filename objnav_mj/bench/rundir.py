@@ -200,6 +200,28 @@ def detector_sha256(config: RunConfig) -> str | None:
     return h.hexdigest()
 
 
+def frontier_prior_sha256(config: RunConfig) -> str | None:
+    """Digest of the learned frontier prior's model and card when the agent ranks by it (None
+    else): retrained weights under the same configuration must not resume an older run."""
+    agent = config.agent
+    if (
+        config.oracle
+        or config.agent_factory is not None
+        or agent.variant != "full"
+        or agent.exploration.frontier_prior != "learned"
+    ):
+        return None
+    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL, card_path_for
+
+    path = agent.exploration.prior_model_path
+    model = DEFAULT_MODEL if path is None else Path(path)
+    h = hashlib.sha256()
+    for p in (model, card_path_for(model)):
+        if p.is_file():
+            h.update(p.name.encode() + b"\0" + sha256_file(p).encode())
+    return h.hexdigest()
+
+
 def agent_source(config: RunConfig) -> dict[str, str] | None:
     """What identifies a custom agent's code (agent_api.factory_source), None for the
     built-in agents (their code is this package: `software.git_commit`)."""
@@ -235,6 +257,9 @@ def config_document(
     detector = detector_sha256(config)
     if detector is not None:
         data["detector_sha256"] = detector
+    prior = frontier_prior_sha256(config)
+    if prior is not None:
+        data["frontier_prior_sha256"] = prior
     source = agent_source(config)
     if source is not None:
         data["agent_source"] = source
@@ -367,6 +392,12 @@ def check_compatible(
         raise RunDirError(
             f"{run_dir} may hold results of another learned-detector model (detector sha256 "
             f"{why} {path}); use another --out"
+        )
+    old_prior = doc.get("data", {}).get("frontier_prior_sha256")
+    if old_prior != frontier_prior_sha256(config):
+        raise RunDirError(
+            f"{run_dir} may hold results of another frontier prior model (frontier prior "
+            f"sha256 differs from {path}); use another --out"
         )
     old_agent = doc.get("data", {}).get("agent_source")
     new_agent = agent_source(config)
