@@ -9,6 +9,13 @@ confidence is the region's mean probability. The training side lives in
 training and inference see identical inputs (the exported graph normalises with the same
 constants and ends in the best class and its probability, so the agent only resizes,
 thresholds and labels regions).
+
+The same weights give outputs that differ in their last bits on another CPU (other vector
+widths and kernels in onnxruntime), so nothing decides on the network's floats directly: the
+session is pinned (one thread, sequential, a fixed graph optimisation level without the
+CPU-specific layout transforms) and the probability is quantised to one of 255 levels before
+the threshold, the region confidences and everything downstream read it (docs/detector.md,
+Same outputs on every CPU). `LogitNoise` stands in for another CPU in the tests.
 """
 
 from __future__ import annotations
@@ -29,10 +36,38 @@ DEPTH_SCALE_M = 5.0  # depth channel = metres / DEPTH_SCALE_M (the sensor's max 
 RGB_MEAN = np.array([0.5, 0.5, 0.5], dtype=np.float32)
 RGB_STD = np.array([0.25, 0.25, 0.25], dtype=np.float32)
 PACKAGED_MODEL = "detector.onnx"
+PROBABILITY_LEVELS = 255
+"""The probability the agent reads is a multiple of 1 / PROBABILITY_LEVELS (one uint8 level)."""
+GRAPH_OPTIMISATION = "ORT_ENABLE_EXTENDED"
+"""Fusions that keep the arithmetic, not ORT_ENABLE_ALL's layout transforms, whose blocked
+convolution kernels are chosen by the CPU's vector width."""
 
 
 class LearnedDetectorError(ObjnavError, RuntimeError):
     """The ONNX model or its card is missing or unreadable."""
+
+
+def quantise_probability(probability: np.ndarray) -> np.ndarray:
+    """float32 probabilities -> the nearest multiple of 1 / PROBABILITY_LEVELS (float32): a
+    last-bit difference changes a pixel only where it sits half-way between two levels."""
+    levels = np.rint(np.asarray(probability, np.float32) * np.float32(PROBABILITY_LEVELS))
+    return (levels / np.float32(PROBABILITY_LEVELS)).astype(np.float32)
+
+
+def region_confidence(probability: np.ndarray) -> float:
+    """Mean probability of a region's pixels, summed in float64: quantised float32 values are
+    multiples of 2^-32 below 1, so the sum is exact in any order and the mean the same on every
+    machine."""
+    return float(np.mean(probability, dtype=np.float64))
+
+
+@dataclass(frozen=True)
+class LogitNoise:
+    """Stand-in for another CPU: every logit multiplied by 1 +- `relative` (sign drawn per
+    logit from `default_rng([seed, frame])`); only the determinism test builds one."""
+
+    relative: float
+    seed: int
 
 
 def nearest_resize(image: np.ndarray, width: int, height: int) -> np.ndarray:
@@ -118,7 +153,11 @@ def model_file(model_path: str | Path | None) -> Path:
 
 
 class LearnedDetector:
-    """Detector protocol over an ONNX segmentation net; one onnxruntime thread by default."""
+    """Detector protocol over an ONNX segmentation net; one onnxruntime thread by default.
+
+    logit_noise: multiply the logits by a seeded 1 +- relative inside the graph (a `Mul`
+    inserted before the best-class tail; needs the `onnx` package): the determinism test's
+    stand-in for another CPU's last bits."""
 
     needs_semantic = False  # RGB-D only: the simulator skips the semantic pass for it
     clock = staticmethod(time.perf_counter)  # of `last_network_ms` (as the agent's clock)
@@ -128,6 +167,7 @@ class LearnedDetector:
         model_path: Path | None = None,
         threshold: float | None = None,
         num_threads: int = 1,
+        logit_noise: LogitNoise | None = None,
     ) -> None:
         import onnxruntime as ort
 
@@ -136,30 +176,49 @@ class LearnedDetector:
             raise LearnedDetectorError(f"{self.model_path}: detector model not found")
         self.card = ModelCard.load(card_path_for(self.model_path))
         self.threshold = self.card.threshold if threshold is None else float(threshold)
+        self.logit_noise = logit_noise
+        self._frames = 0  # frames seen: the logit noise's draws
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = int(num_threads)
         opts.inter_op_num_threads = 1
         opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+        opts.graph_optimization_level = getattr(ort.GraphOptimizationLevel, GRAPH_OPTIMISATION)
         try:
-            self.session = ort.InferenceSession(
-                str(self.model_path), opts, providers=["CPUExecutionProvider"]
-            )
+            model: str | bytes = str(self.model_path)
+            if logit_noise is not None:
+                model = _with_logit_scale(self.model_path)
+            self.session = ort.InferenceSession(model, opts, providers=["CPUExecutionProvider"])
+        except LearnedDetectorError:
+            raise
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph types
             raise LearnedDetectorError(f"{self.model_path}: cannot load ONNX model: {exc}") from exc
         self.last_network_ms = 0.0  # the last frame's `session.run` (step timing)
         names = sorted(i.name for i in self.session.get_inputs())
-        if names != ["depth", "rgb"]:
+        want = ["depth", *([LOGIT_SCALE] if logit_noise is not None else []), "rgb"]
+        if names != want:
             raise LearnedDetectorError(f"{self.model_path}: inputs {names}, want depth and rgb")
 
     def raw_label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(best class h x w uint8, its probability h x w) at the network's resolution, before
-        the operating threshold."""
+        """(best class h x w uint8, its probability h x w, quantised to PROBABILITY_LEVELS) at
+        the network's resolution, before the operating threshold."""
         c = self.card
         small_rgb, small_depth = prepare_frame(rgb, depth, c.input_width, c.input_height)
+        feeds = {"rgb": small_rgb[None], "depth": small_depth[None]}
+        if self.logit_noise is not None:
+            feeds[LOGIT_SCALE] = self._logit_scale(self.logit_noise)
         t0 = self.clock()
-        label, conf = self.session.run(None, {"rgb": small_rgb[None], "depth": small_depth[None]})
+        label, conf = self.session.run(None, feeds)
         self.last_network_ms = (self.clock() - t0) * 1e3
-        return label[0], conf[0]
+        return label[0], quantise_probability(conf[0])
+
+    def _logit_scale(self, noise: LogitNoise) -> np.ndarray:
+        """This frame's 1 +- relative per logit (1, classes, h, w)."""
+        c = self.card
+        rng = np.random.default_rng([noise.seed, self._frames])
+        self._frames += 1
+        shape = (1, len(c.labels), c.input_height, c.input_width)
+        sign = rng.integers(0, 2, size=shape).astype(np.float32) * 2 - 1
+        return (1 + np.float32(noise.relative) * sign).astype(np.float32)
 
     def label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(label index h x w uint8, its probability h x w) at the network's resolution;
@@ -218,6 +277,32 @@ def region_detections(
                 small = region.view(np.uint8)
                 big = cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST).view(bool)
             out.append(
-                Detection(category=labels[k], confidence=float(conf[region].mean()), mask=big)
+                Detection(category=labels[k], confidence=region_confidence(conf[region]), mask=big)
             )
     return out
+
+
+LOGIT_SCALE = "logit_scale"
+"""The extra input of a `LogitNoise` detector's graph."""
+
+
+def _with_logit_scale(model_path: Path) -> bytes:
+    """The graph with its logits (the input of its one ArgMax) multiplied by a new input
+    `logit_scale` before the best-class tail reads them."""
+    import onnx
+
+    model = onnx.load(str(model_path))
+    graph = model.graph
+    argmax = [n for n in graph.node if n.op_type == "ArgMax"]
+    if len(argmax) != 1:
+        raise LearnedDetectorError(f"{model_path}: want one ArgMax to find the logits")
+    logits = argmax[0].input[0]
+    scaled = f"{logits}_scaled"
+    for node in graph.node:
+        node.input[:] = [scaled if name == logits else name for name in node.input]
+    producer = next(i for i, n in enumerate(graph.node) if logits in n.output)
+    graph.node.insert(producer + 1, onnx.helper.make_node("Mul", [logits, LOGIT_SCALE], [scaled]))
+    graph.input.append(
+        onnx.helper.make_tensor_value_info(LOGIT_SCALE, onnx.TensorProto.FLOAT, None)
+    )
+    return model.SerializeToString()

@@ -76,6 +76,7 @@ class Agent:
         self.goal = str(objectgoal)
         self.intrinsics = intrinsics
         self.camera_height = float(camera_height)
+        self.episode_seed = int(seed)  # keys a scorer's random draws with the step
         self.storey_maps = StoreyMaps(cfg)
         omap, values = self.storey_maps.get(0)
         self.state = EpisodeState(
@@ -293,6 +294,7 @@ class Agent:
             else [],
             step=self.state.step,
             storey=self.state.storey if self._knows_storey else None,
+            episode=self.episode_seed,
         )
 
     # ------------------------------------------------------------------ outputs

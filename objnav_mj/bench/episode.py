@@ -18,6 +18,7 @@ import numpy as np
 
 from objnav_mj.bench.config import RunConfig
 from objnav_mj.bench.failures import GroundTruth, Trajectory, classify_failure
+from objnav_mj.bench.perturbation import Perturbation
 from objnav_mj.bench.record_model import EpisodeRecord
 from objnav_mj.bench.records import write_step_file
 from objnav_mj.bench.step_timing import StepTimer, agent_parts
@@ -157,7 +158,13 @@ def _clean_float(x: Any) -> float | None:  # noqa: ANN401
 class EpisodeWorker:
     """One simulator, and a fresh agent per episode; `run` returns the episode's record."""
 
-    def __init__(self, config: RunConfig | dict[str, Any], run_dir: Path | str) -> None:
+    def __init__(
+        self,
+        config: RunConfig | dict[str, Any],
+        run_dir: Path | str,
+        perturbation: Perturbation | None = None,
+    ) -> None:
+        """`perturbation`: the determinism test's stand-in for another CPU (perturbation.py)."""
         from objnav_mj.sim.env import ObjectNavEnv
 
         self.config = config if isinstance(config, RunConfig) else RunConfig.model_validate(config)
@@ -166,6 +173,7 @@ class EpisodeWorker:
         self.env = ObjectNavEnv(self.config.sim, scenes_root)
         self._shared_backend: Any = None
         self._custom_agent: Any = None  # a custom agent lives as long as its worker
+        self.perturbation = perturbation
 
     def _truth(self) -> Any:  # noqa: ANN401 - EpisodeTruth
         """Ground truth of the env's running episode, for the privileged ceilings only."""
@@ -210,7 +218,19 @@ class EpisodeWorker:
         privileged = AGENT_VARIANTS[self.config.agent.variant].privileged
         cost = self._truth().goal_cost if privileged else None
         build_images = True if self.config.vlm.always_build_images else None
-        return make_agent(self.config.agent, vlm, frontier_cost=cost, build_images=build_images)
+        detector = None
+        if self.perturbation is not None:
+            detector = self.perturbation.detector(self.config.agent.detector, seed)
+        return make_agent(
+            self.config.agent, vlm, detector, frontier_cost=cost, build_images=build_images
+        )
+
+    def _observe(self, obs: Any, seed: int, step: int) -> Any:  # noqa: ANN401 - obs dicts
+        """What the agent sees of `obs` (perturbed for the determinism test)."""
+        seen = self.env.agent_observation(obs)
+        if self.perturbation is None:
+            return seen
+        return self.perturbation.observation(seen, seed, step)
 
     def run(self, episode: Any) -> dict[str, Any]:  # noqa: ANN401 - Episode or its dict
         """Run one episode to the end; write its step file; return its record."""
@@ -224,7 +244,7 @@ class EpisodeWorker:
         agent = self._make_agent(seed, episode.episode_id)
         env.semantic_needed = needs_semantic(agent)  # render it only for a reader
         obs, info = env.reset(seed=seed, options={"episode": episode})
-        first = env.agent_observation(obs)
+        first = self._observe(obs, seed, 0)
         agent.reset(first.objectgoal, first.intrinsics, first.camera_height, seed)
         infos = [_info_dict(info)]
         agent_obs = first
@@ -242,7 +262,7 @@ class EpisodeWorker:
             t_sim_end = clock()
             infos.append(_info_dict(info))
             if not (terminated or truncated):
-                agent_obs = env.agent_observation(obs)
+                agent_obs = self._observe(obs, seed, len(infos))
             t_end = clock()
             parts = agent_parts(agent, (t_act - t_step) * 1e3)
             parts["sim"] = (t_sim_end - t_sim) * 1e3

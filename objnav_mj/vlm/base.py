@@ -37,6 +37,8 @@ class PerceptionContext:
     agent_cell: (row, col) of the agent in obstacle_map; agent_heading: radians in the map's x/y
     frame, 0 = +x (+col), counter-clockwise positive (towards +y, +row). storey: the floor
     the map is of, relative to the start floor (+1 above); None when the agent cannot tell.
+    episode and step identify the request (the agent's episode seed, its step count): a
+    scorer keys its random draws by them, never by a computed number (docs/vlm.md).
     """
 
     target: str
@@ -48,6 +50,7 @@ class PerceptionContext:
     action_history: list[str] = field(default_factory=list)
     step: int = 0
     storey: int | None = None
+    episode: int | None = None
 
 
 @dataclass

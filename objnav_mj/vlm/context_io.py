@@ -76,6 +76,7 @@ class ContextIn(_In):
     action_history: list[Name] = Field(default_factory=list, max_length=MAX_ACTION_HISTORY)
     step: int = Field(0, ge=0, le=10**9)
     storey: int | None = Field(None, ge=-1000, le=1000)
+    episode: int | None = Field(None, ge=0, le=2**64 - 1)
 
 
 def context_to_dict(context: PerceptionContext) -> dict[str, Any]:
@@ -105,6 +106,7 @@ def context_to_dict(context: PerceptionContext) -> dict[str, Any]:
         "action_history": [str(a) for a in context.action_history],
         "step": int(context.step),
         **({} if context.storey is None else {"storey": int(context.storey)}),
+        **({} if context.episode is None else {"episode": int(context.episode)}),
     }
 
 
@@ -156,4 +158,5 @@ def context_from_dict(data: Any) -> PerceptionContext:  # noqa: ANN401 - parsed 
         action_history=list(ctx.action_history),
         step=ctx.step,
         storey=ctx.storey,
+        episode=ctx.episode,
     )

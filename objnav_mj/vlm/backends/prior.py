@@ -5,7 +5,9 @@ obstacle map), names the room from a category x room-type co-occurrence table, j
 the target can be there, scores the four actions, and writes all of it as a Full-CoT answer so
 the parser path runs exactly as for a real VLM. Configurable error rates (room, can-be-found,
 found, score noise, format) make it imperfect on purpose. Each answer is a pure function of
-(seed, prompt, context): the same request gets the same answer in any order or process.
+(seed, context): the same request gets the same answer in any order or process. Its random
+draws are keyed by (seed, the context's episode and step, purpose) only, never by a number the
+agent computed, so a confidence that differs in its last bits on another CPU changes no draw.
 
 Every number of the judgement is a named weight in the `scoring:` section of
 cooccurrence.yaml, beside the table (`ScoringWeights`); `judge` computes named terms (how related
@@ -37,6 +39,8 @@ from objnav_mj.vlm.prompts import action_phrase, target_name
 PRIOR_NAME = "prior-scorer (no VLM)"
 PRIOR_MODEL = "prior-cooccurrence-v1"
 REGIONS = ("left", "center", "right")
+DRAWS_PURPOSE = stable_hash("prior-scorer draws")
+"""The last key of the scorer's random stream: apart from any other stream of the same seed."""
 TABLE_FILE = "cooccurrence.yaml"
 MAX_TABLE_BYTES = 1024 * 1024
 """Largest co-occurrence table read (the packaged one is a few kilobytes)."""
@@ -335,10 +339,12 @@ class PriorBackend:
         self.format_error = format_error
         self.table = table or CooccurrenceTable.load()
 
-    def _rng(self, request: VLMRequest) -> np.random.Generator:
-        ctx = request.context
-        key = "" if ctx is None else repr((ctx.target, ctx.step, ctx.detections, ctx.agent_cell))
-        return np.random.default_rng([self.seed, stable_hash(request.prompt), stable_hash(key)])
+    def rng(self, context: PerceptionContext) -> np.random.Generator:
+        """The draws of one answer: keyed by (seed, episode, step, purpose), all integers the
+        agent's arithmetic cannot touch (bench builds one backend per episode, seeded with the
+        episode seed; a served scorer tells episodes apart by the context's `episode`)."""
+        episode = [] if context.episode is None else [int(context.episode)]
+        return np.random.default_rng([self.seed, *episode, int(context.step), DRAWS_PURPOSE])
 
     def judge(self, context: PerceptionContext, rng: np.random.Generator) -> PriorJudgement:
         """Room, can-be-found, found and the four scores from the context."""
@@ -515,7 +521,7 @@ class PriorBackend:
                 {a: 0.25 for a in SCORE_KEYS},
             )
         else:
-            j = self.judge(ctx, self._rng(request))
+            j = self.judge(ctx, self.rng(ctx))
             text = full_cot_answer(
                 ctx.target,
                 j.room,
