@@ -11,7 +11,12 @@ import cv2
 import numpy as np
 
 from objnav_mj.agent.detector import describe_all
-from objnav_mj.agent.learned_detector import nearest_resize, prepare_frame, region_detections
+from objnav_mj.agent.learned_detector import (
+    nearest_resize,
+    prepare_frame,
+    region_confidence,
+    region_detections,
+)
 from objnav_mj.types import Detection
 
 
@@ -63,7 +68,7 @@ def _plain_regions(label, conf, names, min_px, shape):
                 big = cv2.resize(
                     region.astype(np.uint8), shape[::-1], interpolation=cv2.INTER_NEAREST
                 )
-                out.append((names[k], float(conf[region].mean()), big.astype(bool)))
+                out.append((names[k], region_confidence(conf[region]), big.astype(bool)))
     return out
 
 

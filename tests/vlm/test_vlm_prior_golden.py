@@ -2,8 +2,8 @@
 
 `golden/prior_answers.sha256` is the digest of its answer texts on 600 seeded random contexts
 (detections of any category in any third, obstacle maps with and without walls close by,
-turning loops, all error rates on and off), written with the scorer as it was before its
-weights moved into cooccurrence.yaml. A change to any weight, term or rule changes the digest.
+turning loops, all error rates on and off). A change to any weight, term or rule, or to how
+its random draws are keyed (seed, episode, step), changes the digest.
 """
 
 from __future__ import annotations
