@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -136,6 +137,23 @@ def test_deterministic_given_seed_and_request():
     assert len(texts) > 1  # the noise and error draws depend on the seed
 
 
+def test_draws_are_keyed_by_episode_and_step_not_by_computed_numbers():
+    """Confidences and distances a last bit apart (another CPU's detector) give the same
+    answer; another step or another episode of a served scorer gives other draws."""
+    dets = [RegionDetection("nightstand", "left", 5000, 2.0, 0.9)]
+    nudged = [RegionDetection("nightstand", "left", 5000, float(np.nextafter(2.0, 3)), 0.9 + 1e-9)]
+    base = _ctx("bed", [], step=7)
+
+    def text(detections, step=7, episode=None):
+        ctx = dataclasses.replace(base, detections=detections, step=step, episode=episode)
+        return PriorBackend(seed=3).complete(VLMRequest("p", [], ctx)).text
+
+    assert text(nudged) == text(dets)
+    assert text(nudged, episode=11) == text(dets, episode=11)
+    assert len({text(dets, step=s) for s in range(20)}) > 1
+    assert len({text(dets, episode=e) for e in range(20)}) > 1
+
+
 def test_error_rates_are_what_is_configured():
     backend = PriorBackend(
         seed=1,
@@ -245,3 +263,19 @@ def test_table_file_goes_through_the_bounded_yaml_loader(tmp_path):
     scalar.write_text("just text\n")
     with pytest.raises(VLMError, match=r"scalar\.yaml: not a co-occurrence table"):
         CooccurrenceTable.load(scalar)
+
+
+def test_the_episode_key_travels_to_a_served_scorer():
+    from objnav_mj.vlm.context_io import ContextFieldError, context_from_dict, context_to_dict
+
+    ctx = dataclasses.replace(_ctx("bed", [("bed", "center", 900)], step=4), episode=2**32 - 1)
+    sent = context_to_dict(ctx)
+    assert sent["episode"] == 2**32 - 1
+    back = context_from_dict(sent)
+    assert (back.episode, back.step) == (ctx.episode, ctx.step)
+    served = PriorBackend(seed=0).complete(VLMRequest("p", [], back)).text
+    assert served == PriorBackend(seed=0).complete(VLMRequest("p", [], ctx)).text
+    assert "episode" not in context_to_dict(_ctx("bed", []))
+    with pytest.raises(ContextFieldError) as err:
+        context_from_dict({**sent, "episode": -1})
+    assert err.value.field == "episode"
