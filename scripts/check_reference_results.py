@@ -3,6 +3,8 @@
     python scripts/check_reference_results.py            # report tables (seconds)
     python scripts/check_reference_results.py --runs     # also rerun results/mini_v1 (minutes)
     python scripts/check_reference_results.py --runs val_v1   # or another split's runs
+    python scripts/check_reference_results.py --runs val --agents full,full_storeys \
+        --max-episodes 24                                     # learned detector, a subset
 
 Reports: `objnav-bench report` on every committed run directory under results/ must rewrite its
 report/ files byte for byte, and `objnav-bench compare` every committed comparison (a directory
@@ -10,8 +12,9 @@ with summary.md and compare.csv: a split's, detectors/<agent>/, storey_presets/ 
 summary.md, compare.* and paired.* (`--write-comparisons` rewrites them in place instead).
 Runs (--runs [SPLIT]): `objnav-bench run` with each results/SPLIT/<agent>/config.yaml (mini_v1
 unless named) must give the same records (every field except the timing ones, compared
-exactly; file order may differ because workers finish in any order). Exits 1 listing every
-difference.
+exactly; file order may differ because workers finish in any order). `--agents` names the
+run directories to rerun, `--max-episodes N` reruns the first N episodes of each (in the
+episode file's order) and compares those records only. Exits 1 listing every difference.
 """
 
 from __future__ import annotations
@@ -115,9 +118,12 @@ def _records(path: Path) -> dict[str, dict]:
     return {r["episode_id"]: r for r in rows}
 
 
-def compare_records(expected: Path, actual: Path) -> list[str]:
-    """Differences between two episodes.jsonl, ignoring timing fields and file order."""
+def compare_records(expected: Path, actual: Path, subset: bool = False) -> list[str]:
+    """Differences between two episodes.jsonl, ignoring timing fields and file order;
+    `subset`: `actual` reran only some of `expected`'s episodes, compare those."""
     want, got = _records(expected), _records(actual)
+    if subset and set(got) <= set(want):
+        want = {eid: want[eid] for eid in got}
     if set(want) != set(got):
         return [f"{actual}: episodes {sorted(set(want) ^ set(got))} differ in presence"]
     problems = []
@@ -133,21 +139,37 @@ def compare_records(expected: Path, actual: Path) -> list[str]:
     return problems
 
 
-def check_runs(results: Path, tmp: Path, workers: int, split: str = "mini_v1") -> list[str]:
-    """Rerun each results/<split>/<agent> from its config.yaml; list record differences."""
+def check_runs(
+    results: Path,
+    tmp: Path,
+    workers: int,
+    split: str = "mini_v1",
+    agents: list[str] | None = None,
+    max_episodes: int | None = None,
+) -> list[str]:
+    """Rerun each results/<split>/<agent> (those of `agents` only, when given; the first
+    `max_episodes` episodes only, when given) from its config.yaml; list record differences."""
     split_dir = results / split
     if not split_dir.is_dir():
         raise SystemExit(f"{split_dir}: no reference results for split {split!r}")
     problems = []
     run_dirs = sorted(p for p in split_dir.iterdir() if (p / "config.yaml").is_file())
+    if agents is not None:
+        unknown = sorted(set(agents) - {p.name for p in run_dirs})
+        if unknown:
+            raise SystemExit(f"{split_dir}: no reference run {unknown[0]!r}")
+        run_dirs = [p for p in run_dirs if p.name in agents]
+    limit = [] if max_episodes is None else [f"max_episodes={int(max_episodes)}"]
     for run_dir in run_dirs:
         config = yaml.safe_load((run_dir / "config.yaml").read_text())["config"]
         config_file = tmp / f"{split}-{run_dir.name}.yaml"
         config_file.write_text(yaml.safe_dump(config))
         out = tmp / "runs" / split / run_dir.name
         args = ["run", "--config", str(config_file), "--out", str(out), "--no-progress"]
-        _invoke([*args, "--workers", str(workers), "save_steps=false"])
-        problems += compare_records(run_dir / "episodes.jsonl", out / "episodes.jsonl")
+        _invoke([*args, "--workers", str(workers), "save_steps=false", *limit])
+        problems += compare_records(
+            run_dir / "episodes.jsonl", out / "episodes.jsonl", subset=max_episodes is not None
+        )
     return problems
 
 
@@ -167,6 +189,12 @@ def main_cli() -> int:
         help="also rerun results/SPLIT's runs (mini_v1 when no split is named)",
     )
     parser.add_argument("--workers", type=int, default=2, help="worker processes for --runs")
+    parser.add_argument(
+        "--agents", default=None, help="with --runs: only these run directories (comma-separated)"
+    )
+    parser.add_argument(
+        "--max-episodes", type=int, default=None, help="with --runs: the first N episodes of each"
+    )
     parser.add_argument("--results", type=Path, default=ROOT / "results")
     parser.add_argument(
         "--write-comparisons",
@@ -174,6 +202,8 @@ def main_cli() -> int:
         help="rewrite every committed comparison from the records instead of checking it",
     )
     args = parser.parse_args()
+    if args.max_episodes is not None and args.max_episodes < 1:
+        parser.error(f"--max-episodes {args.max_episodes}: need at least 1")
     if args.write_comparisons:
         write_comparisons(args.results)
         return 0
@@ -182,7 +212,10 @@ def main_cli() -> int:
         problems = check_reports(args.results, tmp)
         print(f"reports: {_verdict(problems)}")
         if args.runs:
-            run_problems = check_runs(args.results, tmp, args.workers, args.runs)
+            agents = None if args.agents is None else [a for a in args.agents.split(",") if a]
+            run_problems = check_runs(
+                args.results, tmp, args.workers, args.runs, agents, args.max_episodes
+            )
             print(f"{args.runs} runs: {_verdict(run_problems)}")
             problems += run_problems
     for p in problems:

@@ -51,3 +51,30 @@ def test_rerunning_a_split_without_results_names_it(tmp_path):
     (tmp_path / "results").mkdir()
     with pytest.raises(SystemExit, match="no reference results for split 'val_v9'"):
         _script().check_runs(tmp_path / "results", tmp_path / "out", workers=1, split="val_v9")
+
+
+def test_a_subset_rerun_compares_its_own_episodes(tmp_path):
+    recs = [{"episode_id": e, "success": True, "spl": 0.5} for e in ("a", "b", "c")]
+    (tmp_path / "ref.jsonl").write_text("".join(json.dumps(r) + "\n" for r in recs))
+    (tmp_path / "two.jsonl").write_text("".join(json.dumps(r) + "\n" for r in recs[:2]))
+    changed = [recs[0], recs[1] | {"spl": 0.25}]
+    (tmp_path / "bad.jsonl").write_text("".join(json.dumps(r) + "\n" for r in changed))
+    check = _script().compare_records
+    assert check(tmp_path / "ref.jsonl", tmp_path / "two.jsonl", subset=True) == []
+    assert len(check(tmp_path / "ref.jsonl", tmp_path / "two.jsonl")) == 1  # not a subset run
+    assert check(tmp_path / "ref.jsonl", tmp_path / "bad.jsonl", subset=True) == [
+        f"{tmp_path / 'bad.jsonl'}: b: spl 0.25 != 0.5"
+    ]
+
+
+def test_rerunning_an_unknown_agent_names_it(tmp_path):
+    with pytest.raises(SystemExit, match="no reference run 'nope'"):
+        _script().check_runs(ROOT / "results", tmp_path, workers=1, agents=["full", "nope"])
+
+
+@pytest.mark.slow
+def test_first_episodes_of_one_run_are_reproduced(tmp_path):
+    problems = _script().check_runs(
+        ROOT / "results", tmp_path, workers=1, agents=["random"], max_episodes=2
+    )
+    assert problems == []
