@@ -12,8 +12,8 @@ thresholds and labels regions).
 
 The same weights give outputs that differ in their last bits on another CPU (other vector
 widths and kernels in onnxruntime), so nothing decides on the network's floats directly: the
-session is pinned (one thread, sequential, a fixed graph optimisation level without the
-CPU-specific layout transforms) and the probability is quantised to one of 255 levels before
+session is pinned (`objnav_mj.onnx_session`: one thread, sequential, no CPU-specific layout
+transforms) and the probability is quantised to one of 255 levels before
 the threshold, the region confidences and everything downstream read it (docs/detector.md,
 Same outputs on every CPU). `LogitNoise` stands in for another CPU in the tests.
 """
@@ -30,6 +30,7 @@ import cv2
 import numpy as np
 
 from objnav_mj.errors import ObjnavError, short_repr
+from objnav_mj.onnx_session import pinned_session_options
 from objnav_mj.types import Detection, Observation
 
 DEPTH_SCALE_M = 5.0  # depth channel = metres / DEPTH_SCALE_M (the sensor's max depth)
@@ -38,9 +39,6 @@ RGB_STD = np.array([0.25, 0.25, 0.25], dtype=np.float32)
 PACKAGED_MODEL = "detector.onnx"
 PROBABILITY_LEVELS = 255
 """The probability the agent reads is a multiple of 1 / PROBABILITY_LEVELS (one uint8 level)."""
-GRAPH_OPTIMISATION = "ORT_ENABLE_EXTENDED"
-"""Fusions that keep the arithmetic, not ORT_ENABLE_ALL's layout transforms, whose blocked
-convolution kernels are chosen by the CPU's vector width."""
 
 
 class LearnedDetectorError(ObjnavError, RuntimeError):
@@ -178,11 +176,7 @@ class LearnedDetector:
         self.threshold = self.card.threshold if threshold is None else float(threshold)
         self.logit_noise = logit_noise
         self._frames = 0  # frames seen: the logit noise's draws
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = int(num_threads)
-        opts.inter_op_num_threads = 1
-        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        opts.graph_optimization_level = getattr(ort.GraphOptimizationLevel, GRAPH_OPTIMISATION)
+        opts = pinned_session_options(num_threads)
         try:
             model: str | bytes = str(self.model_path)
             if logit_noise is not None:

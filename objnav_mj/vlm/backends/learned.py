@@ -3,10 +3,11 @@ the agent has perceived, trained on `train` houses to predict the privileged ora
 
 It reads only the PerceptionContext (the agent's obstacle map, its detections per image third,
 the target, the storey), computes `scorer_features.context_features` (the function training
-used), runs the packaged ONNX model on onnxruntime (one thread; no torch) and writes the four
-scores as a Full-CoT answer, so the parser, value map and frontier selection handle it as a
-real VLM's. The model and its card (`objnav_mj/vlm/data/scorer.onnx`, `scorer.json`) are
-described in docs/scorer.md. Each answer is a pure function of the context.
+used), runs the packaged ONNX model on onnxruntime (session options pinned by
+`objnav_mj.onnx_session`; no torch) and writes the four scores as a Full-CoT answer, so the
+parser, value map and frontier selection handle it as a real VLM's. The model and its card
+(`objnav_mj/vlm/data/scorer.onnx`, `scorer.json`) are described in docs/scorer.md. Each
+answer is a pure function of the context.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import numpy as np
 
 from objnav_mj.constants import SCORE_KEYS
 from objnav_mj.errors import short_repr
+from objnav_mj.onnx_session import pinned_session_options
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.scorer_features import FeatureSpec, context_features
@@ -80,12 +82,11 @@ class LearnedScorer:
                 f"{card_path_for(self.model_path)}: feature_names differ from "
                 "objnav_mj/vlm/scorer_features.py (retrain or re-export the scorer)"
             )
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = 1
-        opts.inter_op_num_threads = 1
         try:
             self.session = ort.InferenceSession(
-                str(self.model_path), sess_options=opts, providers=["CPUExecutionProvider"]
+                str(self.model_path),
+                sess_options=pinned_session_options(),
+                providers=["CPUExecutionProvider"],
             )
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph/NoSuchFile
             raise VLMError(f"{self.model_path}: cannot load scorer model ({exc})") from exc
