@@ -13,9 +13,9 @@ thresholds and labels regions).
 The same weights give outputs that differ in their last bits on another CPU (other vector
 widths and kernels in onnxruntime), so nothing decides on the network's floats directly: the
 session is pinned (`objnav_mj.onnx_session`: one thread, sequential, no CPU-specific layout
-transforms) and the probability is quantised to one of 255 levels before
-the threshold, the region confidences and everything downstream read it (docs/detector.md,
-Same outputs on every CPU). `LogitNoise` stands in for another CPU in the tests.
+transforms) and the probability is quantised to one of 255 levels before the threshold, the
+region confidences and everything downstream read it (docs/detector.md, Same outputs on every
+CPU). `LogitNoise` stands in for another CPU in the tests.
 """
 
 from __future__ import annotations
@@ -53,9 +53,9 @@ def quantise_probability(probability: np.ndarray) -> np.ndarray:
 
 
 def region_confidence(probability: np.ndarray) -> float:
-    """Mean probability of a region's pixels, summed in float64: quantised float32 values are
-    multiples of 2^-32 below 1, so the sum is exact in any order and the mean the same on every
-    machine."""
+    """Mean probability of a region's pixels, summed in float64: quantised float32 values are 0
+    or at least 1/255, so multiples of 2^-31 up to 1, and a sum of fewer than 2^20 of them is
+    exact in any order: the mean is the same on every machine."""
     return float(np.mean(probability, dtype=np.float64))
 
 
