@@ -57,8 +57,8 @@ def main() -> None:
         renderer.set_scene(world.scene)
         for pose in sample_poses(world, np.random.default_rng(0), args.frames, sim):
             rgb, depth, _ = render_pose(world, renderer, pose)
-            la, ca = old.raw_label_map(rgb, depth)
-            lb, cb = new.raw_label_map(rgb, depth)
+            la, ca = old.network_outputs(rgb, depth)
+            lb, cb = new.network_outputs(rgb, depth)
             frames += 1
             label_diff += int((la != lb).sum())
             conf_diff = max(conf_diff, float(np.abs(ca - cb).max()))

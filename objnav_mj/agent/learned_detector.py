@@ -192,9 +192,9 @@ class LearnedDetector:
         if names != want:
             raise LearnedDetectorError(f"{self.model_path}: inputs {names}, want depth and rgb")
 
-    def raw_label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(best class h x w uint8, its probability h x w, quantised to PROBABILITY_LEVELS) at
-        the network's resolution, before the operating threshold."""
+    def network_outputs(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The graph's own (best class h x w uint8, its float32 probability h x w), before
+        quantisation: what differs in its last bits between CPUs."""
         c = self.card
         small_rgb, small_depth = prepare_frame(rgb, depth, c.input_width, c.input_height)
         feeds = {"rgb": small_rgb[None], "depth": small_depth[None]}
@@ -203,7 +203,13 @@ class LearnedDetector:
         t0 = self.clock()
         label, conf = self.session.run(None, feeds)
         self.last_network_ms = (self.clock() - t0) * 1e3
-        return label[0], quantise_probability(conf[0])
+        return label[0], conf[0]
+
+    def raw_label_map(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(best class h x w uint8, its probability h x w, quantised to PROBABILITY_LEVELS) at
+        the network's resolution, before the operating threshold."""
+        label, conf = self.network_outputs(rgb, depth)
+        return label, quantise_probability(conf)
 
     def _logit_scale(self, noise: LogitNoise) -> np.ndarray:
         """This frame's 1 +- relative per logit (1, classes, h, w)."""

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from objnav_mj.agent.config import DetectorConfig
-from objnav_mj.agent.learned_detector import LOGIT_SCALE, LearnedDetector, prepare_frame
+from objnav_mj.agent.learned_detector import LearnedDetector
 from objnav_mj.bench.config import validate_run_config
 from objnav_mj.bench.episode import EpisodeWorker
 from objnav_mj.bench.perturbation import Perturbation
@@ -55,11 +55,8 @@ def test_logit_noise_reaches_the_graph_and_quantised_outputs_absorb_most_of_it()
     plain = LearnedDetector()
     assert isinstance(noisy, LearnedDetector)
     obs = _observation(1)
-    small_rgb, small_depth = prepare_frame(obs.rgb, obs.depth, 160, 120)
-    feeds = {"rgb": small_rgb[None], "depth": small_depth[None]}
-    scale = noisy._logit_scale(noisy.logit_noise)
-    _, p_plain = plain.session.run(None, feeds)
-    _, p_noisy = noisy.session.run(None, {**feeds, LOGIT_SCALE: scale})
+    _, p_plain = plain.network_outputs(obs.rgb, obs.depth)
+    _, p_noisy = noisy.network_outputs(obs.rgb, obs.depth)
     assert (p_plain != p_noisy).mean() > 0.1  # raw probabilities move in their last bits
     assert np.abs(p_plain - p_noisy).max() < 1e-4
     label_a, conf_a = plain.raw_label_map(obs.rgb, obs.depth)
