@@ -22,8 +22,9 @@ from objnav_mj.bench.records import deterministic_view
 from objnav_mj.bench.runner import load_split_episodes
 from objnav_mj.types import CameraIntrinsics, Observation
 
-EPISODES = ("house_9100_000", "house_9100_003", "house_9103_001", "house_9103_004")
-MAX_STEPS = 80
+EPISODES = ("house_1100_000", "house_1100_002", "house_1101_001", "house_1101_003")
+"""`val` episodes of two houses (made from the split's manifest on first use, seconds each)."""
+MAX_STEPS = 60
 
 
 def _observation(seed: int) -> Observation:
@@ -69,7 +70,8 @@ def test_logit_noise_reaches_the_graph_and_quantised_outputs_absorb_most_of_it()
 def config():
     return validate_run_config(
         {
-            "split": "mini",
+            "split": "val",
+            "max_episodes": 10,
             "agent": {"variant": "full", "detector": {"kind": "learned"}},
             "vlm": {"backend": "prior"},
             "sim": {"max_steps": MAX_STEPS},
