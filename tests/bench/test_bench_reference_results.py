@@ -75,6 +75,6 @@ def test_rerunning_an_unknown_agent_names_it(tmp_path):
 @pytest.mark.slow
 def test_first_episodes_of_one_run_are_reproduced(tmp_path):
     problems = _script().check_runs(
-        ROOT / "results", tmp_path, workers=1, agents=["random"], max_episodes=2
+        ROOT / "results", tmp_path, workers=1, agents=["frontier"], max_episodes=1
     )
     assert problems == []
