@@ -30,6 +30,7 @@ class Perturbation:
     seed: int = 0
 
     def _key(self, episode_seed: int) -> int:
+        """One seed per (perturbation seed, episode): each episode gets its own signs."""
         return int(np.random.SeedSequence([self.seed, episode_seed]).generate_state(1)[0])
 
     def detector(self, config: DetectorConfig, episode_seed: int) -> Detector | None:
