@@ -1,10 +1,11 @@
 """Which episode sampler a directory of scenes calls for: the one of the generator that made them.
 
 A generated house's sidecar records its scene generator's version (`generator_version`,
-e.g. "2.1.0"); its major number is the episode sampler written for those houses (sampler 1:
-one storey, the v1 splits; sampler 2: storeys, d0 strata, cross-storey episodes). Scenes
-without a generator version (hand-written, or metadata derived from the MJCF) take sampler 1
-unless one has more than one storey, which only sampler 2 can sample. An explicit sampler
+e.g. "2.1.0"); its major number names the generator, and `SAMPLER_OF_GENERATOR` the episode
+sampler written for its houses (sampler 1: one storey, the v1 splits; sampler 2: storeys, d0
+strata, cross-storey episodes, for generators 2 and 3). Scenes without a generator version
+(hand-written, or metadata derived from the MJCF) take sampler 1 unless one has more than one
+storey, which only sampler 2 can sample. An explicit sampler
 that contradicts the scenes is refused rather than run: the v1 sampler on a two-storey house
 would plan on the wrong storey's grid.
 """
@@ -14,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSIONS
+from objnav_mj.episodes.version import SAMPLER_OF_GENERATOR
 from objnav_mj.errors import ObjnavError
 
 
@@ -34,9 +35,7 @@ class SceneSampling:
     def sampler(self) -> int | None:
         """The sampler of the generator that made the scene, None when no generator did."""
         major = self.generator_version.split(".", 1)[0]
-        if major.isdigit() and int(major) in EPISODE_GENERATOR_VERSIONS:
-            return int(major)
-        return None
+        return SAMPLER_OF_GENERATOR.get(int(major)) if major.isdigit() else None
 
 
 def scene_sampling(xml: Path) -> SceneSampling:

@@ -50,7 +50,7 @@ class SplitSpec(BaseModel):
     episodes_per_scene: int
     episode_seed: int
     frozen: bool = True
-    scene_generator: Literal[1, 2] = 1
+    scene_generator: Literal[1, 2, 3] = 1
     episode_sampler: Literal[1, 2] = 1
     scenes: Literal["committed", "materialise"] = "committed"
     scene_ids_dir: str | None = None

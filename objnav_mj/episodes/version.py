@@ -5,3 +5,7 @@ EPISODE_GENERATOR_VERSIONS: dict[int, str] = {1: "1.0.0", 2: "2.2.0"}
 
 EPISODE_GENERATOR_VERSION = EPISODE_GENERATOR_VERSIONS[1]
 """The v1 sampler's version (v1 splits and `generate episodes --sampler 1`)."""
+
+SAMPLER_OF_GENERATOR: dict[int, int] = {1: 1, 2: 2, 3: 2}
+"""Scene generator number -> the episode sampler written for its houses (the hard tier's
+generator 3 is sampled with the v2 rules)."""

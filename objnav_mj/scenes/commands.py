@@ -45,10 +45,11 @@ def parse_seeds(text: str) -> list[int]:
 )
 @click.option(
     "--generator-version",
-    type=click.IntRange(1, 2),
+    type=click.IntRange(1, 3),
     default=1,
     show_default=True,
-    help="Scene generator: 1 (v1 splits, one storey) or 2 (HM3D-sized, one or two storeys).",
+    help="Scene generator: 1 (v1 splits, one storey), 2 (HM3D-sized, one or two storeys) or "
+    "3 (the hard tier: layout families, one to three storeys).",
 )
 def generate_scenes(seeds_text: str, out_dir: Path, generator_version: int) -> None:
     """Generate procedural houses (MJCF + metadata JSON), one per seed."""

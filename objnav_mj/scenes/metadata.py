@@ -31,7 +31,7 @@ from objnav_mj.safe_io import FiniteFloat, parse_json, read_regular
 from objnav_mj.scenes.catalogue import BUILDERS
 
 METADATA_SCHEMA_VERSION = 1
-V2_KEYS = ("storeys", "stairs")  # top-level keys only v2 scenes write
+V2_KEYS = ("storeys", "stairs", "layout")  # top-level keys only v2 / v3 scenes write
 
 OBJECT_GEOM_RE = re.compile(r"^obj(?P<id>\d+)_(?P<rest>[a-z][a-z0-9_]*)$")
 
@@ -146,6 +146,16 @@ class Stairs(BaseModel):
     footprint: Polygon
 
 
+class Layout(BaseModel):
+    """How a generator-v3 house was drawn: its plan family, each storey's outline (rect, L, T,
+    U, courtyard), whether its lowest storey is a basement, and its entrance hall's room id."""
+
+    family: Annotated[str, Field(max_length=64)]
+    outlines: Annotated[list[Annotated[str, Field(max_length=64)]], Field(max_length=MAX_STOREYS)]
+    basement: bool
+    entrance_room: int
+
+
 class SceneMetadata(BaseModel):
     """Everything the simulator and the episode sampler know about a scene beyond the MJCF."""
 
@@ -161,6 +171,7 @@ class SceneMetadata(BaseModel):
     # v2 scenes; None (v1) means one storey at floor_z
     storeys: Annotated[list[Storey], Field(max_length=MAX_STOREYS)] | None = None
     stairs: Annotated[list[Stairs], Field(max_length=MAX_STAIRS)] | None = None
+    layout: Layout | None = None  # v3 scenes
 
     @model_validator(mode="after")
     def _bounded_house(self) -> SceneMetadata:

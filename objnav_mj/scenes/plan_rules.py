@@ -62,11 +62,17 @@ def check_plan_v2(plan: FloorPlan) -> None:
     """Raise FloorPlanError unless a generator-v2 plan keeps the house rules: 10-16 rooms,
     every room reachable through doorways and stairs, doorways >= 0.8 m, bathrooms off a
     hall or bedroom, kitchens beside a living or dining room, no overlaps on a storey."""
+    check_storeyed_plan(plan, V2_ROOMS)
+
+
+def check_storeyed_plan(plan: FloorPlan, room_range: tuple[int, int]) -> None:
+    """The house rules of a plan with storeys and stairs (generators 2 and 3), with its room
+    count in `room_range`."""
     import networkx as nx
 
     n = len(plan.rooms)
-    if not V2_ROOMS[0] <= n <= V2_ROOMS[1]:
-        raise FloorPlanError(f"{n} rooms, expected {V2_ROOMS[0]}..{V2_ROOMS[1]}")
+    if not room_range[0] <= n <= room_range[1]:
+        raise FloorPlanError(f"{n} rooms, expected {room_range[0]}..{room_range[1]}")
     graph = nx.Graph()
     graph.add_nodes_from(r.id for r in plan.rooms)
     for d in plan.doors:
@@ -80,9 +86,11 @@ def check_plan_v2(plan: FloorPlan) -> None:
         graph.add_edge(a.id, b.id)
     for s in plan.stairs:
         ends = [
-            next(r.id for r in plan.rooms if r.storey == k and _contains(r.rects, s.rect))
+            next((r.id for r in plan.rooms if r.storey == k and _contains(r.rects, s.rect)), None)
             for k in (s.bottom, s.bottom + 1)
         ]
+        if None in ends:
+            raise FloorPlanError(f"stairs {s.id} do not stand in a room on both storeys")
         graph.add_edge(*ends)
     if not nx.is_connected(graph):
         raise FloorPlanError("not every room is reachable through doorways and stairs")

@@ -15,6 +15,7 @@ from objnav_mj.scenes.metadata import SceneFileError
 
 PRIORS_PATH = Path(__file__).resolve().parent / "data" / "priors.yaml"
 PRIORS_V2_PATH = PRIORS_PATH.with_name("priors_v2.yaml")  # generator v2
+PRIORS_V3_PATH = PRIORS_PATH.with_name("priors_v3.yaml")  # generator v3: v2's and more clutter
 PlaceMode = Literal[
     "wall", "corner", "middle", "facing", "front", "behind", "beside", "around", "ontop"
 ]
@@ -65,13 +66,21 @@ def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
         raise SceneFileError(f"{path}: cannot read placement priors: {exc}") from exc
     if not isinstance(raw, dict):
         raise SceneFileError(f"{path}: expected a mapping of room type -> priors")
+    base: dict[str, RoomPrior] = {}
+    if "extends" in raw:  # a base file's lists, this file's entries appended to them
+        parent = raw.pop("extends")
+        if not isinstance(parent, str) or "/" in parent or parent.startswith("."):
+            raise SceneFileError(f"{path}: extends {short_repr(parent)} is not a file name")
+        base = load_priors(path.with_name(parent))
     out: dict[str, RoomPrior] = {}
-    for room_type, body in raw.items():
+    for room_type, body in [*((k, None) for k in base if k not in raw), *raw.items()]:
         try:
-            prior = RoomPrior.model_validate(body)
+            prior = RoomPrior.model_validate(body) if body is not None else RoomPrior()
         except ValidationError as exc:
             where = f"{path}: room type {short_repr(room_type)}: "
             raise SceneFileError(format_validation_error(exc, where, "field")) from exc
+        if room_type in base:
+            prior = RoomPrior(objects=[*base[str(room_type)].objects, *prior.objects])
         names = set()
         for e in prior.objects:
             if e.anchor is not None and e.anchor not in names:

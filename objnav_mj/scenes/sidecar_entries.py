@@ -7,7 +7,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from objnav_mj.constants import STOREY_HEIGHT
-from objnav_mj.scenes.metadata import Door, Room, SceneMetadata, SceneObject, Stairs, Storey
+from objnav_mj.scenes.metadata import (
+    Door,
+    Layout,
+    Room,
+    SceneMetadata,
+    SceneObject,
+    Stairs,
+    Storey,
+)
 from objnav_mj.scenes.placement import ObjectInstance
 from objnav_mj.scenes.plan_model import FloorPlan, PlanDoor
 
@@ -120,3 +128,20 @@ def metadata_v2(
             for s in plan.stairs
         ],
     )
+
+
+def metadata_v3(
+    version: str, seed: int, plan: FloorPlan, objects: list[ObjectInstance]
+) -> SceneMetadata:
+    """The v3 sidecar: v2's, plus the plan's `layout` (family, outlines, basement, entrance)."""
+    meta = metadata_v2(version, seed, plan, objects)
+    info = getattr(plan, "layout", None)
+    if info is None:
+        raise ValueError("a generator-v3 sidecar needs a plan with a layout record")
+    meta.layout = Layout(
+        family=info.family,
+        outlines=list(info.outlines),
+        basement=info.basement,
+        entrance_room=info.entrance_room,
+    )
+    return meta

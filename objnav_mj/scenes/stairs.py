@@ -201,3 +201,32 @@ def wall_flight(hall: Rect, depth: float, rng: np.random.Generator) -> StairFlig
     x0 = hall.x0 + STAIR_INSET
     rect = Rect(round(x0, 3), y0, round(x0 + width, 3), round(y0 + run, 3))
     return StairFlight(0, 0, rect, "+y", N_RISERS, tread, landing, "e")
+
+
+STAIR_END_MARGIN = 1.4  # free floor before the bottom step and beyond the top one
+
+
+def side_flight(
+    room: Rect, wall: str, up: str, rng: np.random.Generator, flight_id: int, bottom: int
+) -> StairFlight:
+    """A straight flight along the room's west or east wall (`wall` 'w' or 'e') climbing
+    `up` ('+y' or '-y'), its open side railed, with STAIR_END_MARGIN of floor at both ends and
+    a mid landing in LANDING_P of the flights that fit one (FloorPlanError when none fits)."""
+    width = draw_cm(rng, *STAIR_WIDTH)
+    tread = draw_cm(rng, *TREAD)
+    landing = draw_cm(rng, *LANDING_DEPTH) if rng.random() < LANDING_P else 0.0
+    room_len = room.depth - 2 * STAIR_END_MARGIN
+    if (N_RISERS - 2) * tread + landing > room_len:
+        landing = 0.0
+    n_treads = N_RISERS - 1 - (1 if landing else 0)
+    run = round(n_treads * tread + landing, 3)
+    if run > room_len:
+        raise FloorPlanError(f"a {run:.2f} m staircase does not fit a {room.depth:.2f} m room")
+    y0 = draw_cm(rng, room.y0 + STAIR_END_MARGIN, room.y1 - STAIR_END_MARGIN - run)
+    if wall == "w":
+        x0 = round(room.x0 + STAIR_INSET, 3)
+        rect, rail = Rect(x0, y0, round(x0 + width, 3), round(y0 + run, 3)), "e"
+    else:
+        x1 = round(room.x1 - STAIR_INSET, 3)
+        rect, rail = Rect(round(x1 - width, 3), y0, x1, round(y0 + run, 3)), "w"
+    return StairFlight(flight_id, bottom, rect, up, N_RISERS, tread, landing, rail)

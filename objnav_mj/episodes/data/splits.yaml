@@ -1,7 +1,8 @@
 # Benchmark splits. Scene seeds of different splits never overlap.
 #
 # scene_generator: version of objnav_mj.scenes that builds the houses (1 = one storey, 7 rooms;
-#   2 = up to two storeys with stairs, doors, HM3D-like clutter).
+#   2 = up to two storeys with stairs, doors, HM3D-like clutter; 3 = the hard tier: layout
+#   families, one to three storeys, more clutter).
 # episode_sampler: 1 = the v1 sampler (kept byte-identical), 2 = the harder v2 rules
 #   (docs/simulator.md, "Episodes").
 # frozen: committed manifest + episode file; `train` is a spec generated on demand
@@ -53,3 +54,17 @@ splits:
     scene_generator: 2
     episode_sampler: 2
     frozen: false
+  val_hard:
+    scene_seeds: "4100-4159"  # generator 3: the hard tier (layout families, 1-3 storeys)
+    episodes_per_scene: 5
+    episode_seed: 4100
+    scene_generator: 3
+    episode_sampler: 2
+    scenes: materialise
+  test_hard:
+    scene_seeds: "5100-5309"
+    episodes_per_scene: 5
+    episode_seed: 5100
+    scene_generator: 3
+    episode_sampler: 2
+    scenes: materialise
