@@ -5,7 +5,9 @@ storeys and object instances per house. Episodes: the d0 distribution (geodesic 
 nearest goal view point), the share of starts under 3 m, with a goal instance visible over a
 full turn (checks.py's rays), with a goal instance in the start room, single-instance
 episodes, geodesic / euclidean >= 1.2, the cross-storey share (every goal on another storey)
-in two-storey houses, and the category counts.
+in two-storey houses, and the category counts. Layout (scenes/layout_stats.py): plan families,
+rooms reached only through another room, houses with a loop in the room graph, storeys,
+outline shapes and the rooms between the entrance and the farthest room.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import numpy as np
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
 from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
 from objnav_mj.episodes.schema import Episode
+from objnav_mj.scenes.layout_stats import house_layout, layout_summary
 from objnav_mj.sim.config import SimConfig
 from objnav_mj.sim.world import World
 
@@ -80,10 +83,11 @@ def split_statistics(
     by_scene: dict[str, list[Episode]] = {}
     for ep in episodes:
         by_scene.setdefault(ep.scene_id, []).append(ep)
-    houses, eps = [], []
+    houses, eps, layouts = [], [], []
     for scene_id in sorted(by_scene):
         world = World(resolve_scene_path(scenes_root, scene_id), config)
         houses.append(house_figures(world))
+        layouts.append(house_layout(world.scene.metadata))
         eps += [episode_figures(world, ep) for ep in by_scene[scene_id]]
     n = len(eps)
     d0 = [e["d0"] for e in eps]
@@ -109,6 +113,7 @@ def split_statistics(
         ),
         "categories": dict(sorted(Counter(ep.object_category for ep in episodes).items())),
         "d0_strata": _strata_counts(d0),
+        "layout": layout_summary(layouts),
     }
 
 
@@ -178,4 +183,27 @@ def format_statistics(name: str, stats: dict[str, Any]) -> str:
         "  d0 strata (m)            "
         + ", ".join(f"{b} {k}" for b, k in stats.get("d0_strata", {}).items()),
     ]
+    if "layout" in stats:
+        lines += _layout_lines(stats["layout"])
     return "\n".join(lines)
+
+
+def _layout_lines(lay: dict[str, Any]) -> list[str]:
+    """The layout figures as table lines (shares of the houses, rooms or storeys)."""
+    n = max(int(lay["houses"]), 1)
+
+    def counts(d: dict[Any, int], total: int) -> str:
+        return ", ".join(f"{k} {v} ({100.0 * v / max(total, 1):.0f}%)" for k, v in d.items())
+
+    storeys = sum(int(k) * v for k, v in lay["storey_counts"].items())
+    depth = lay["entrance_depth"]
+    return [
+        f"  plan families            {counts(lay['plan_families'], n)}",
+        f"  rooms only through rooms {100.0 * lay['through_room_share']:.1f}% of rooms",
+        f"  houses with a loop       {100.0 * lay['loop_house_share']:.1f}%",
+        f"  storeys per house        {counts(lay['storey_counts'], n)}",
+        f"  outline shapes           {counts(lay['outline_shapes'], storeys)} of storeys; "
+        f"non-rectangular {100.0 * lay['non_rect_storey_share']:.1f}%",
+        f"  entrance to farthest room median {depth['median']:.0f} rooms, max {depth['max']}, "
+        f">= 5 in {100.0 * depth['share_5_or_more']:.1f}% of houses",
+    ]

@@ -127,7 +127,11 @@ def layout_summary(houses: list[HouseLayout]) -> dict[str, object]:
         "storey_counts": dict(sorted(Counter(h.storeys for h in houses).items())),
         "non_rect_storey_share": sum(h.non_rect_storeys for h in houses) / max(1, storeys),
         "outline_shapes": dict(
-            sorted(Counter(o for h in houses for o in h.outlines or ("unrecorded",)).items())
+            sorted(
+                Counter(
+                    o for h in houses for o in h.outlines or ("unrecorded",) * h.storeys
+                ).items()
+            )
         ),
         "entrance_depth": {
             "median": float(np.median(depths)) if n else 0.0,

@@ -10,7 +10,8 @@ open plan without corridor, or a central hall. Rooms come in groups laid side by
 public rooms, bedroom + en-suite bathroom, bedroom + study), and `plan_v3_doors.py` connects
 them, some only through another room, with loops. One to three storeys; three-storey and some
 two-storey houses have a basement under the main bar (the entrance is then on storey 1).
-Stair flights alternate between the bar's two ends, along its outer walls. The plan is
+Stair flights alternate between the bar's two ends, along its outer walls, or stand along a
+wall of the central hall (doorways on that wall keep clear of them). The plan is
 mirrored and transposed at random at the end.
 
 The family and the storey count follow the seed (seed % 7 and seed % 5), so any run of
@@ -67,6 +68,7 @@ HALL_COLUMN = (2.5, 2.9)
 CENTRAL_HALL = (3.0, 3.6)
 LIVING_COLUMN = (5.0, 6.2)
 STAIRS_IN_LIVING_P = 0.3
+CENTRAL_STAIRS_P = 0.6  # a central-hall house's flight up stands in its hall
 WING_KEEP_P = 0.65  # a wing of the storey below is kept on the storey above
 MIN_COURT_BAR = 15.0  # two wings and a court between them
 
@@ -190,7 +192,9 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
             draw_cm(rng, *((4.0, 5.0), (3.6, 4.6), (3.4, 4.2))[n - 1]),
         )
     else:
-        lo, hi = (4.2, 5.2) if n < 3 else (3.8, 4.5)
+        lo, hi = (4.2, 5.2) if n < 3 else (4.0, 4.8)
+        if family == "central_hall":  # deep enough for a flight between the hall's doorways
+            lo, hi = 4.5, 5.4
         bands = Bands(draw_cm(rng, lo, hi), 0.0, draw_cm(rng, lo, hi))
     depth = bands.depth
     # flights alternate between the bar's ends, storey k to k+1 at ends[k]
@@ -199,6 +203,8 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
     living_stairs = ground < n - 1 and rng.random() < STAIRS_IN_LIVING_P
     if living_stairs and ends[ground] == "e":
         ends = ["w" if e == "e" else "e" for e in ends]
+    if family == "central_hall" and ground < n - 1 and rng.random() < CENTRAL_STAIRS_P:
+        ends[ground], living_stairs = "mid", False  # the flight up stands in the central hall
     wings = _wings(family, length, n, rng)
     far = None
     if family == "courtyard":
@@ -262,7 +268,17 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
         outlines.append(_outline(kept[k], ring[k]))
     for k, e in enumerate(ends):
         up = "+y" if rng.random() < 0.5 else "-y"
-        plan.stairs.append(side_flight(departures[k].rect, e, up, rng, k, k))
+        walls = [e] if e != "mid" else (["w", "e"] if rng.random() < 0.5 else ["e", "w"])
+        problem: FloorPlanError | None = None
+        for wall in walls:  # a central hall's flight takes the wall whose doorways leave room
+            try:
+                doorways = _wall_doorways(plan, departures[k], wall)
+                plan.stairs.append(side_flight(departures[k].rect, wall, up, rng, k, k, doorways))
+                break
+            except FloorPlanError as exc:
+                problem = exc
+        else:
+            raise problem or FloorPlanError(f"stairs {k} have no wall")
     plan.layout = PlanLayoutInfo(family, outlines, basement, entrance)
     total_depth = max(r.rect.y1 for r in plan.rooms)
     transform_plan(plan, length, total_depth, bool(rng.random() < 0.5), bool(rng.random() < 0.5))
@@ -282,16 +298,32 @@ def _columns(
     """Storey k's end columns: the landing of the flight from below, the hall (or living
     room) the flight up starts in; on the ground storey the one at the entrance is its hall."""
     cols: dict[str, Column] = {}
-    if k > 0:
+    if k > 0 and ends[k - 1] != "mid":  # a central hall is its own landing
         e = ends[k - 1]
         cols[e] = _column(e, widths[e], length, "entrance_hall" if k == ground else "corridor")
-    if k < n - 1:
+    if k < n - 1 and ends[k] != "mid":
         e = ends[k]
         kind, w = ("entrance_hall" if k == ground else "corridor"), widths[e]
         if k == ground and living_stairs:
             kind, w = "living_room", draw_cm(rng, *LIVING_COLUMN)
         cols[e] = _column(e, w, length, kind)
     return cols
+
+
+def _wall_doorways(plan: FloorPlan, room: PlanRoom, wall: str) -> list[tuple[float, float]]:
+    """The y intervals of the doorways in `room`'s west or east wall, on its storey and on the
+    storey above (where the stairwell runs along the same wall line)."""
+    x = room.rect.x0 if wall == "w" else room.rect.x1
+    out = []
+    for other in plan.rooms:
+        if other.storey not in (room.storey, room.storey + 1):
+            continue
+        if not other.rect.x0 - 1e-6 <= x <= other.rect.x1 + 1e-6:
+            continue
+        for d in plan.doors_of(other.id):
+            if d.vertical and abs(d.p0[0] - x) < 1e-6:
+                out.append((min(d.p0[1], d.p1[1]), max(d.p0[1], d.p1[1])))
+    return out
 
 
 def _column(end: str, width: float, length: float, kind: str) -> Column:
@@ -314,11 +346,11 @@ def generate_plan_v3(seed: int, rng: np.random.Generator, spans: RoomSpans = SPA
     """A random v3 house plan for house `seed` (its family and storey count follow the seed);
     a sample that breaks a house rule is redrawn from the stream."""
     problem: FloorPlanError | None = None
-    for _ in range(60):
+    for _ in range(100):
         try:
             plan = _draw(seed, rng, spans)
             check_storeyed_plan(plan, V3_ROOMS)
             return plan
         except FloorPlanError as exc:
             problem = exc
-    raise FloorPlanError(f"no valid v3 plan in 60 draws: {problem}")
+    raise FloorPlanError(f"no valid v3 plan in 100 draws: {problem}")

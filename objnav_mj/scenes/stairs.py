@@ -11,6 +11,7 @@ rail around the stairwell except on the arrival side).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -204,14 +205,22 @@ def wall_flight(hall: Rect, depth: float, rng: np.random.Generator) -> StairFlig
 
 
 STAIR_END_MARGIN = 1.4  # free floor before the bottom step and beyond the top one
+DOORWAY_GAP = 0.3  # a flight along a wall keeps this far from the wall's doorways
 
 
 def side_flight(
-    room: Rect, wall: str, up: str, rng: np.random.Generator, flight_id: int, bottom: int
+    room: Rect,
+    wall: str,
+    up: str,
+    rng: np.random.Generator,
+    flight_id: int,
+    bottom: int,
+    doorways: Sequence[tuple[float, float]] = (),
 ) -> StairFlight:
     """A straight flight along the room's west or east wall (`wall` 'w' or 'e') climbing
-    `up` ('+y' or '-y'), its open side railed, with STAIR_END_MARGIN of floor at both ends and
-    a mid landing in LANDING_P of the flights that fit one (FloorPlanError when none fits)."""
+    `up` ('+y' or '-y'), its open side railed, with STAIR_END_MARGIN of floor at both ends, a
+    mid landing in LANDING_P of the flights that fit one, and DOORWAY_GAP m clear of the y
+    intervals of `doorways` in that wall (FloorPlanError when it does not fit)."""
     width = draw_cm(rng, *STAIR_WIDTH)
     tread = draw_cm(rng, *TREAD)
     landing = draw_cm(rng, *LANDING_DEPTH) if rng.random() < LANDING_P else 0.0
@@ -222,7 +231,17 @@ def side_flight(
     run = round(n_treads * tread + landing, 3)
     if run > room_len:
         raise FloorPlanError(f"a {run:.2f} m staircase does not fit a {room.depth:.2f} m room")
-    y0 = draw_cm(rng, room.y0 + STAIR_END_MARGIN, room.y1 - STAIR_END_MARGIN - run)
+    lo, hi = room.y0 + STAIR_END_MARGIN, room.y1 - STAIR_END_MARGIN - run
+    free = [(lo, hi)]
+    for d0, d1 in doorways:  # y0 in (d0 - gap - run, d1 + gap) puts the flight in a doorway
+        cut0, cut1 = d0 - DOORWAY_GAP - run, d1 + DOORWAY_GAP
+        free = [p for a, b in free for p in ((a, min(b, cut0)), (max(a, cut1), b)) if p[1] >= p[0]]
+    if not free:
+        raise FloorPlanError(f"stairs {flight_id}: every place along the wall meets a doorway")
+    sizes = np.array([b - a for a, b in free]) + 1e-9
+    a, b = free[int(rng.choice(len(free), p=sizes / sizes.sum()))]
+    y0 = round(float(rng.uniform(a, b)), 2)
+    y0 = min(max(y0, round(a + 0.005, 2)), b) if b - a > 0.01 else a
     if wall == "w":
         x0 = round(room.x0 + STAIR_INSET, 3)
         rect, rail = Rect(x0, y0, round(x0 + width, 3), round(y0 + run, 3)), "e"

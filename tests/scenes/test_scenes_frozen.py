@@ -19,7 +19,7 @@ from objnav_mj.scenes.generate import write_house
 from objnav_mj.scenes.version import GENERATOR_VERSIONS
 
 RECORDED_WITH_MUJOCO = "4.0.1"
-SEEDS = {1: (0, 3), 2: (0, 3)}  # per generator: v2 house 3 has two storeys
+SEEDS = {1: (0, 3), 2: (0, 3), 3: (0, 3)}  # v2 house 3: two storeys; v3: 3 and 2 storeys
 FROZEN = {
     "1.1.0": {
         "house_0.xml": "20f693b18b56f886a160b4f1d8205301fc22631b8923046b26cbff588504f768",
@@ -33,6 +33,12 @@ FROZEN = {
         "house_3.xml": "13f6f6467d1b6957d68f037ca1320bc3385b45154754ef2f4f68495fe9897d4b",
         "house_3.json": "03adb32521232011475aa026cc6a0fe31d113047c7482d18bddef2a0993816a1",
     },
+    "3.0.0": {
+        "house_0.xml": "f5cdd4ba7530f8fe541bc7d8213fe9c778b5055e58bc50552b23b6d35b26c6ad",
+        "house_0.json": "35678a3a8be4acc4a9e1a3cbda13e60583e7a0628a1860e8a04861a4dab33d30",
+        "house_3.xml": "ff64c0ef84109b2f20e86a9697faa3e8e23983300c33cf9a0d1f07e869ef55a1",
+        "house_3.json": "3ed44f9e5ac0e37366fce5101ab50d4200a3a8fa95c76841118e65289cd67dd3",
+    },
 }
 
 
@@ -40,7 +46,7 @@ FROZEN = {
     mujoco.__version__ != RECORDED_WITH_MUJOCO,
     reason=f"digests recorded with MuJoCo {RECORDED_WITH_MUJOCO}",
 )
-@pytest.mark.parametrize("generator", [1, 2])
+@pytest.mark.parametrize("generator", [1, 2, 3])
 def test_generator_output_matches_frozen_digests(generator: int, tmp_path: Path) -> None:
     version = GENERATOR_VERSIONS[generator]
     assert version in FROZEN, f"generator version {version} has no recorded digests; add them"

@@ -127,10 +127,10 @@ def test_two_storey_share_is_stratified_by_seed() -> None:
 
 def test_unknown_generator_version_is_a_one_line_error(tmp_path: Path) -> None:
     with pytest.raises(GeneratorVersionError, match="does not exist"):
-        generate_house(0, generator_version=3)
+        generate_house(0, generator_version=4)
     res = CliRunner().invoke(
         cli,
-        ["generate", "scenes", "--seeds", "0", "--out", str(tmp_path), "--generator-version", "3"],
+        ["generate", "scenes", "--seeds", "0", "--out", str(tmp_path), "--generator-version", "4"],
     )
     assert res.exit_code == 2 and "generator-version" in res.output
     assert not list(tmp_path.glob("*.xml"))
