@@ -154,6 +154,12 @@ def test_split_stats_prints_the_v1_figures():
     assert strata["12-15"] == sum(12 <= d < 15 for d in d0)
     text = CliRunner().invoke(main, ["split-stats", "mini_v1"])
     assert "goal visible from start" in text.output and "d0 (m)" in text.output
+    # layout figures: v1 houses record no plan family; one storey each, rectangular outlines
+    lay = stats["layout"]
+    assert lay["houses"] == 2 and lay["plan_families"] == {"unrecorded": 2}
+    assert lay["storey_counts"] == {"1": 2} and lay["non_rect_storey_share"] == 0.0
+    assert "plan families            unrecorded 2 (100%)" in text.output
+    assert "entrance to farthest room median" in text.output
 
 
 def test_mini_v2_has_a_two_storey_house_and_cross_storey_episodes():
