@@ -1,12 +1,13 @@
 """Seconds per generated house (target <= 2 s on one core) plus the scene acceptance figures.
 
-    python benchmarks/bench_scene_generation.py --seeds 0-49 [--generator-version 2] [--out DIR]
+    python benchmarks/bench_scene_generation.py --seeds 0-49 [--generator-version 2|3] [--out DIR]
 
 Generation includes the validation every house passes before it is returned. With --out the
 files are written and validated again from disk (as `objnav-bench validate` does). Prints the
-per-house time, the corridor rule, per-category presence over the seeds and the geom counts;
-for generator 2 also the house figures (navigable area, rooms, storeys, objects) against the
-v2 targets.
+per-house time, the seconds MuJoCo takes to compile each house (the hard tier's bound: 5 s),
+the corridor rule, per-category presence over the seeds and the geom counts; for generators 2
+and 3 also the house figures (navigable area, rooms, storeys, objects), for 2 against the v2
+targets.
 Run pinned to one core for the one-core figure: `taskset -c 0 python benchmarks/...`.
 """
 
@@ -32,12 +33,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", default="0-49")
     ap.add_argument("--out", type=Path, default=None, help="also write and re-validate files")
-    ap.add_argument("--generator-version", type=int, default=1, choices=(1, 2))
+    ap.add_argument("--generator-version", type=int, default=1, choices=(1, 2, 3))
     args = ap.parse_args()
     version = args.generator_version
     house_figures = []
     seeds = parse_seeds(args.seeds)
     times: list[float] = []
+    compile_s: list[float] = []
     presence: Counter[str] = Counter()
     sizes: Counter[int] = Counter()
     geoms: list[int] = []
@@ -56,9 +58,11 @@ def main() -> None:
         else:
             xml, meta = generate_house(seed, version)
             times.append(time.perf_counter() - t0)
-        if version == 2:
-            stats = house_stats(mujoco.MjModel.from_xml_string(xml), meta)
-            house_figures.append(stats)
+        t0 = time.perf_counter()
+        model = mujoco.MjModel.from_xml_string(xml)
+        compile_s.append(time.perf_counter() - t0)
+        if version >= 2:
+            house_figures.append(house_stats(model, meta))
         cats = {o.category for o in meta.objects}
         presence.update(c for c in TARGET_CATEGORIES if c in cats)
         n = len(meta.rooms)
@@ -73,13 +77,15 @@ def main() -> None:
         f"seconds per house: mean {statistics.mean(times):.3f}  median "
         f"{statistics.median(times):.3f}  max {max(times):.3f}  (target <= 2.0)"
     )
+    print(f"compile seconds per house: max {max(compile_s):.3f}  (hard-tier bound 5.0)")
     print(f"rooms per house: {dict(sorted(sizes.items()))}")
     print(f"houses with >= 6 rooms that have a corridor: {corridor_ok}/{big}")
     if house_figures:
         figures = summary(house_figures)
-        print("v2 house figures: " + ", ".join(f"{k} {v:.2f}" for k, v in figures.items()))
-        misses = target_failures(figures)
-        print("v2 targets: " + ("all met" if not misses else "; ".join(misses)))
+        print("house figures: " + ", ".join(f"{k} {v:.2f}" for k, v in figures.items()))
+        if version == 2:
+            misses = target_failures(figures)
+            print("v2 targets: " + ("all met" if not misses else "; ".join(misses)))
     print(
         "target presence: "
         + ", ".join(f"{c} {100 * presence[c] / n:.0f}%" for c in TARGET_CATEGORIES)
