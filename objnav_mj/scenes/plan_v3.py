@@ -115,13 +115,14 @@ def _program(
     living_in_bar: bool,
     public_room: float,
     banded: bool,
+    spans: RoomSpans,
     rng: np.random.Generator,
 ) -> tuple[list[Group], list[Group], list[str]]:
     """(required groups, optional groups, filler types) of a storey by its role; without a
     corridor a bathroom comes with the bedroom it opens onto, and a short bar drops the dining
     room (`public_room`: the longest band of the main bar)."""
     public = _public(rng, living_in_bar)
-    if public_room < 0.95 * sum(float(np.mean(SPAN[t])) for t in public):
+    if public_room < 0.95 * sum(float(np.mean(spans[t])) for t in public):
         public = tuple(t for t in public if t != "dining_room")
     bath: Group = ("bathroom",) if banded else SUITE
     if role == "ground" and single:
@@ -175,6 +176,7 @@ def _wings(family: str, length: float, n: int, rng: np.random.Generator) -> list
 
 
 def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
+    """One sample of house `seed`'s plan (FloorPlanError when it breaks a rule)."""
     family = family_of(seed)
     n = storeys_of(seed)
     basement = n > 1 and rng.random() < BASEMENT_P[n]
@@ -254,7 +256,7 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
         living_in_bar = not any(c.type == "living_room" for c in cols.values())
         longest = max(sg.length for sg in segments if sg.block == "main")
         single = n == 1 or (n == 2 and basement)
-        req, opt, fill = _program(role, single, living_in_bar, longest, banded, rng)
+        req, opt, fill = _program(role, single, living_in_bar, longest, banded, spans, rng)
         fill_segments(segments, req, opt, fill, spans, rng)
         rooms = [r for r in plan.rooms if r.storey == k]
         for seg in segments:

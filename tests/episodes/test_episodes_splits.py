@@ -11,6 +11,7 @@ from objnav_mj.episodes.splits import (
     SplitError,
     build_split,
     load_specs,
+    materialise_scene,
     parse_seeds,
     resolve_scene_path,
     sha256_file,
@@ -37,6 +38,12 @@ def test_specs_have_disjoint_seeds_and_expected_sizes():
     assert len(v2["val"].seeds()) * v2["val"].episodes_per_scene >= 300
     assert len(v2["test"].seeds()) >= 200
     assert len(v2["test"].seeds()) * v2["test"].episodes_per_scene >= 1000
+    hard = {n: specs[n] for n in ("val_hard", "test_hard")}  # the hard tier: generator 3
+    assert all(s.scene_generator == 3 and s.episode_sampler == 2 for s in hard.values())
+    assert all(s.scenes == "materialise" and s.frozen for s in hard.values())
+    assert len(hard["val_hard"].seeds()) >= 60
+    assert len(hard["val_hard"].seeds()) * hard["val_hard"].episodes_per_scene >= 300
+    assert len(hard["test_hard"].seeds()) * hard["test_hard"].episodes_per_scene >= 1000
     assert parse_seeds("3,5-7") == [3, 5, 6, 7]
     with pytest.raises(ValueError, match="bad seed range"):
         parse_seeds("9-2")
@@ -64,6 +71,23 @@ def test_mini_v1_regenerates_byte_for_byte(tmp_path):
 @pytest.mark.parametrize("split", ["mini_v1", "val_v1", "test_v1", "mini"])
 def test_committed_splits_match_their_manifests(split):
     assert verify_split_files(split, data_root()) == []
+
+
+@pytest.mark.parametrize(("split", "seed"), [("val_hard", 4100), ("test_hard", 5102)])
+def test_hard_tier_houses_regenerate_from_their_seeds(split, seed, tmp_path):
+    """A hard-tier house made today has the sha256 its committed manifest froze (one house
+    each: `verify-split` checks them all)."""
+    manifest = json.loads((data_root() / "episodes" / f"{split}.manifest.json").read_text())
+    assert manifest["scene_generator_version"] == "3.0.0"
+    assert manifest["episode_generator_version"] == "2.2.0"
+    assert (
+        manifest["num_scenes"] == len(manifest["scene_seeds"]) and seed in manifest["scene_seeds"]
+    )
+    (tmp_path / "episodes").mkdir()
+    shutil.copy(data_root() / "episodes" / f"{split}.manifest.json", tmp_path / "episodes")
+    materialise_scene(split, tmp_path, f"house_{seed}.xml")
+    made = tmp_path / "scenes" / split / f"house_{seed}.json"
+    assert sha256_file(made) == manifest["files"][f"scenes/{split}/house_{seed}.json"]
 
 
 def test_verify_split_reports_a_split_frozen_by_an_older_generator(tmp_path):

@@ -196,3 +196,17 @@ def test_v3_priors_extend_v2s_lists(tmp_path: Path):
     dangling.write_text(f"extends: base.yaml\noffice:\n  objects:\n    - {entry}\n")
     with pytest.raises(SceneFileError, match="anchor 'desk'"):
         load_priors(dangling)
+
+
+def test_a_side_flight_keeps_clear_of_the_walls_doorways():
+    from objnav_mj.scenes.plan_model import FloorPlanError, Rect
+    from objnav_mj.scenes.stairs import DOORWAY_GAP, side_flight
+
+    hall = Rect(0.0, 0.0, 3.0, 14.0)
+    for seed in range(20):
+        f = side_flight(hall, "e", "+y", np.random.default_rng(seed), 0, 0, [(4.0, 4.8)])
+        assert f.rect.x1 == pytest.approx(3.0 - 0.07) and f.rail_side == "w"
+        assert f.rect.y0 >= 4.8 + DOORWAY_GAP - 1e-6  # the only room is beyond the doorway
+        assert f.rect.y1 <= 14.0 - 1.4 + 1e-6
+    with pytest.raises(FloorPlanError, match="meets a doorway"):
+        side_flight(hall, "w", "-y", np.random.default_rng(0), 0, 0, [(2.0, 2.8), (6.5, 7.3)])
