@@ -4,10 +4,11 @@ a goal object shows while the agent turns a full circle at its start pose.
     python benchmarks/bench_goal_visibility.py SPLIT [--limit N] [--json OUT]
 
 Each episode is reset at its start pose and turned left in the simulator's turn steps until
-it has faced every direction; a frame shows the goal when the privileged semantic pass, drawn
-here at full resolution (`privileged_semantic_scale` 1, so one pixel counts), holds a pixel of
-an instance of the goal category. Unlike the samplers' ray check (episodes/checks.py: rays at
-a 4-pixel step, 5 m depth range), this is what the camera renders, at any distance.
+it has faced every direction; a frame shows the goal when its full-resolution semantic image
+holds a pixel of one of the episode's goal instances (an instance of the category that is not
+a goal, e.g. one without a view point, does not count). Unlike the samplers' ray check
+(episodes/checks.py: rays at a 4-pixel step, 5 m depth range), this is what the camera
+renders, at any distance.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 
 def rendered_visibility(split: str, limit: int | None = None) -> dict[str, object]:
     """Episodes, how many show a goal pixel during the turn, and which."""
@@ -29,19 +32,20 @@ def rendered_visibility(split: str, limit: int | None = None) -> dict[str, objec
     from objnav_mj.types import Action
 
     episodes = load_episodes(episodes_file(split))[: limit or None]
-    config = SimConfig(privileged_semantic_scale=1)
-    env = ObjectNavEnv(config, episodes=episodes, split=split, cull_privileged=False)
+    config = SimConfig(semantic=True)
+    env = ObjectNavEnv(config, episodes=episodes, split=split)
     turns = math.ceil(360.0 / config.turn_angle_deg)
     seen: list[str] = []
     try:
         for ep in episodes:
-            _, info = env.reset(options={"episode": ep})
-            visible = info["target_pixels"] > 0
+            goals = [g.instance_id for g in ep.goals]
+            obs, _ = env.reset(options={"episode": ep})
+            visible = bool(np.isin(obs["semantic"], goals).any())
             for _ in range(turns - 1):
                 if visible:
                     break
-                _, _, _, _, info = env.step(int(Action.TURN_LEFT))
-                visible = info["target_pixels"] > 0
+                obs, _, _, _, _ = env.step(int(Action.TURN_LEFT))
+                visible = bool(np.isin(obs["semantic"], goals).any())
             if visible:
                 seen.append(ep.episode_id)
     finally:
