@@ -187,17 +187,7 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
     if family == "central_hall":  # the hall takes the middle of the bar
         length = round(length + CENTRAL_HALL[1] + (0.0, 1.0, 1.5, 2.5)[n], 2)
     banded = family not in ("open_plan", "central_hall")
-    if banded:
-        bands = Bands(  # shallower bands under more storeys
-            draw_cm(rng, *((3.6, 4.6), (3.4, 4.2), (3.3, 3.9))[n - 1]),
-            draw_cm(rng, 1.4, 1.7),
-            draw_cm(rng, *((4.0, 5.0), (3.6, 4.6), (3.4, 4.2))[n - 1]),
-        )
-    else:
-        lo, hi = (4.2, 5.2) if n < 3 else (4.0, 4.8)
-        if family == "central_hall":  # deep enough for a flight between the hall's doorways
-            lo, hi = 4.5, 5.4
-        bands = Bands(draw_cm(rng, lo, hi), 0.0, draw_cm(rng, lo, hi))
+    bands = _bands(family, banded, n, rng)
     depth = bands.depth
     # flights alternate between the bar's ends, storey k to k+1 at ends[k]
     first = "w" if rng.random() < 0.5 else "e"
@@ -213,21 +203,7 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
         far = FarBar(
             round(depth + wings[0].length, 2), draw_cm(rng, 1.4, 1.6), draw_cm(rng, 3.4, 4.2)
         )
-    # which wings each storey keeps: all on the lowest non-basement storey, then a subset
-    kept: list[list[Wing]] = []
-    for k in range(n):
-        if k < ground:
-            kept.append([])
-        elif k == ground:
-            kept.append(list(wings))
-        else:
-            kept.append([w for w in kept[-1] if rng.random() < WING_KEEP_P])
-    ring = [
-        far is not None and len(kw) == 2 and (k == ground or rng.random() < 0.5)
-        for k, kw in enumerate(kept)
-    ]
-    for k in range(ground + 1, n):
-        ring[k] = ring[k] and ring[k - 1]
+    kept, ring = _kept_wings(wings, far is not None, ground, n, rng)
     plan = FloorPlanV3([], n_storeys=n)
     entrance = -1
     outlines = []
@@ -285,6 +261,43 @@ def _draw(seed: int, rng: np.random.Generator, spans: RoomSpans) -> FloorPlanV3:
     total_depth = max(r.rect.y1 for r in plan.rooms)
     transform_plan(plan, length, total_depth, bool(rng.random() < 0.5), bool(rng.random() < 0.5))
     return plan
+
+
+def _bands(family: str, banded: bool, n: int, rng: np.random.Generator) -> Bands:
+    """The main bar's band depths: with a corridor, shallower under more storeys; open plans
+    deeper, a central hall's deep enough for a flight between its doorways."""
+    if banded:
+        return Bands(
+            draw_cm(rng, *((3.6, 4.6), (3.4, 4.2), (3.3, 3.9))[n - 1]),
+            draw_cm(rng, 1.4, 1.7),
+            draw_cm(rng, *((4.0, 5.0), (3.6, 4.6), (3.4, 4.2))[n - 1]),
+        )
+    lo, hi = (4.2, 5.2) if n < 3 else (4.0, 4.8)
+    if family == "central_hall":
+        lo, hi = 4.5, 5.4
+    return Bands(draw_cm(rng, lo, hi), 0.0, draw_cm(rng, lo, hi))
+
+
+def _kept_wings(
+    wings: list[Wing], courtyard: bool, ground: int, n: int, rng: np.random.Generator
+) -> tuple[list[list[Wing]], list[bool]]:
+    """Per storey, the wings it keeps (none in a basement, all on the ground storey, then a
+    subset of the storey below's) and whether it closes the courtyard ring."""
+    kept: list[list[Wing]] = []
+    for k in range(n):
+        if k < ground:
+            kept.append([])
+        elif k == ground:
+            kept.append(list(wings))
+        else:
+            kept.append([w for w in kept[-1] if rng.random() < WING_KEEP_P])
+    ring = [
+        courtyard and len(kw) == 2 and (k == ground or rng.random() < 0.5)
+        for k, kw in enumerate(kept)
+    ]
+    for k in range(ground + 1, n):
+        ring[k] = ring[k] and ring[k - 1]
+    return kept, ring
 
 
 def _columns(
