@@ -82,7 +82,6 @@ class Segment:
     block: str
     types: list[str] = field(default_factory=list)
     widths: list[float] = field(default_factory=list)
-    groups: list[int] = field(default_factory=list)  # group index of each room
 
     @property
     def length(self) -> float:
@@ -225,10 +224,8 @@ def fill_segments(
         if gi >= len(required) and room_left < 0.9 * need:
             continue
         segments[best].types.extend(group)
-        segments[best].groups.extend([gi] * len(group))
         nominal[best].extend(widths)
         used[best] += need
-    k = len(required) + len(order)
     for i, s in enumerate(segments):
         while True:
             left = s.length - used[i]
@@ -241,8 +238,6 @@ def fill_segments(
             else:  # a short piece: the smallest filler, as wide as the piece
                 t, w = min(fillers, key=lambda f: spans[f][0]), left
             s.types.append(t)
-            s.groups.append(k)
-            k += 1
             nominal[i].append(w)
             used[i] += w
         if not s.types:
