@@ -2,8 +2,9 @@
 
 A house is made in stages, each behind one small interface:
 
-- floor plan (`plan_v1.py`, `plan_v2.py`): rooms, and within the same redraw loop and random
-  stream, their openings and doors (`openings.py`) and stairs (`stairs.py`);
+- floor plan (`plan_v1.py`, `plan_v2.py`, `plan_v3.py`): rooms, and within the same redraw
+  loop and random stream, their openings and doors (`openings.py`, `plan_v3_doors.py`) and
+  stairs (`stairs.py`);
 - furnishing (`furnishing.py`, `placement.py`): objects from the priors and the catalogue;
 - walls and MJCF writing (`walls.py`, `mjcf.py`, `mjcf_v2.py` on `mjcf_parts.py`);
 - metadata (`sidecar_entries.py`): the sidecar the benchmark reads;
