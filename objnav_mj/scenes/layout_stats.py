@@ -11,11 +11,15 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from objnav_mj.scenes.metadata import SceneMetadata
 from objnav_mj.scenes.plan_rules import HALL_TYPES
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 OUTLINE_TOL_M2 = 0.5  # a storey outline this close to its bounding box's area is a rectangle
 
@@ -34,7 +38,7 @@ class HouseLayout:
     entrance_depth: int  # doorways and flights from the entrance to the farthest room
 
 
-def room_graph(meta: SceneMetadata) -> object:
+def room_graph(meta: SceneMetadata) -> nx.Graph:
     """The networkx graph of rooms joined by doorways and staircases."""
     import networkx as nx
     from shapely.geometry import Polygon
