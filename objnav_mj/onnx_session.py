@@ -4,7 +4,8 @@ A network's floats should not depend on the machine more than the kernels force:
 (no split of a reduction between threads), sequential execution, and ORT_ENABLE_EXTENDED
 (fusions that keep the arithmetic) rather than ORT_ENABLE_ALL, whose layout transforms pick
 blocked convolution kernels by the CPU's vector width and so sum in another order on an
-AVX-512 machine than on an AVX2 one. The learned detector and the learned scorer use it.
+AVX-512 machine than on an AVX2 one. The learned detector, the learned scorer and the frontier
+prior use it.
 """
 
 from __future__ import annotations

@@ -71,17 +71,17 @@ class FrontierPrior:
     def __init__(self, model_path: Path | None = None) -> None:
         import onnxruntime as ort
 
+        from objnav_mj.onnx_session import pinned_session_options
+
         self.model_path = Path(model_path) if model_path is not None else DEFAULT_MODEL
         if not self.model_path.is_file():
             raise FrontierPriorError(f"{self.model_path}: frontier prior model not found")
         self.card = FrontierPriorCard.load(card_path_for(self.model_path))
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = 1
-        opts.inter_op_num_threads = 1
-        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
         try:
             self.session = ort.InferenceSession(
-                str(self.model_path), opts, providers=["CPUExecutionProvider"]
+                str(self.model_path),
+                pinned_session_options(),
+                providers=["CPUExecutionProvider"],
             )
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph types
             raise FrontierPriorError(f"{self.model_path}: cannot load ONNX model: {exc}") from exc

@@ -1,7 +1,7 @@
 """Training the frontier prior: frontier features -> true metres to the goal, a small MLP, ONNX.
 
-Houses are split, not samples: the last `holdout_houses` house seeds pick the best epoch (the
-least regret at weight 1) and give the card's held-out figures. The loss is a regression to
+Houses are split, not samples: `holdout_houses` house seeds spread evenly over the data's pick
+the best epoch (the least regret at weight 1) and give the card's held-out figures. The loss is a regression to
 the true metres plus a choice loss: the cross entropy between each selection's softmax over
 -(path + predicted metres) / temperature and the same over the true totals, which trains the
 network for the choice it is used for rather than for metres far from any choice.
@@ -45,8 +45,8 @@ class FrontierTrainConfig:
     batch_size: int = 512
     lr: float = 1e-3
     weight_decay: float = 1e-3
-    hidden: int = 64
-    dropout: float = 0.1
+    hidden: int = 128
+    dropout: float = 0.3
     holdout_houses: int = 20
     listwise: float = 1.0  # weight of the choice loss beside the regression's
     temperature_m: float = 2.0  # metres of total path that make a choice e times less likely
@@ -200,7 +200,8 @@ def train_frontier_prior(data_dirs: list[Path], out_path: Path, cfg: FrontierTra
     seeds = np.unique(data.houses)
     if not 1 <= cfg.holdout_houses < seeds.size:
         raise FrontierDataError(f"--holdout-houses {cfg.holdout_houses}: need 1..{seeds.size - 1}")
-    ho = np.isin(data.houses, seeds[-cfg.holdout_houses :])
+    held_seeds = seeds[np.unique(np.linspace(0, seeds.size - 1, cfg.holdout_houses).round())]
+    ho = np.isin(data.houses, held_seeds.astype(seeds.dtype))
     tr = ~ho
     x, y = data.features, data.labels / METRES_PER_UNIT
     mean, std = x[tr].mean(0), x[tr].std(0) + 1e-3
@@ -269,7 +270,7 @@ def train_frontier_prior(data_dirs: list[Path], out_path: Path, cfg: FrontierTra
             "train_samples": int(tr.sum()),
             "holdout_samples": int(ho.sum()),
             "house_seeds": [int(seeds[0]), int(seeds[-1]), int(seeds.size)],
-            "holdout_house_seeds": [int(s) for s in seeds[-cfg.holdout_houses :]],
+            "holdout_house_seeds": [int(s) for s in held_seeds],
         },
         "best_epoch": best[1],
         "holdout_regret_m_by_epoch": history,
