@@ -1,10 +1,10 @@
 """Training the frontier prior: frontier features -> true metres to the goal, a small MLP, ONNX.
 
 Houses are split, not samples: `holdout_houses` house seeds spread evenly over the data's pick
-the best epoch (the least regret at weight 1) and give the card's held-out figures. The loss is a regression to
-the true metres plus a choice loss: the cross entropy between each selection's softmax over
--(path + predicted metres) / temperature and the same over the true totals, which trains the
-network for the choice it is used for rather than for metres far from any choice.
+the best epoch (the least regret at weight 1) and give the card's held-out figures. The loss is
+a regression to the true metres plus a choice loss: the cross entropy between each selection's
+softmax over -(path + predicted metres) / temperature and the same over the true totals, which
+trains the network for the choice it is used for rather than for metres far from any choice.
 
 The figure that matters is the one the agent acts on: at each
 held-out selection, the frontier minimising path + weight x predicted metres, against the
