@@ -250,7 +250,7 @@ class ExplorationConfig(AgentSection):
     )
     patrol_reached_m: float = Field(0.5, gt=0, description="a patrol target this close is done")
     frontier_prior: Literal["none", "learned"] = Field(
-        "none",
+        "learned",
         description="full agent: rank frontiers by path + the learned prior's metres to go",
     )
     prior_model_path: str | None = Field(

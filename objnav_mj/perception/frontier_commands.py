@@ -61,7 +61,7 @@ def build_frontier_data(
     help="the .onnx to write (its card .json beside it)",
 )
 @click.option("--epochs", type=click.IntRange(1, 1000), default=40, show_default=True)
-@click.option("--lr", type=click.FloatRange(1e-6, 1.0), default=1e-3, show_default=True)
+@click.option("--lr", type=click.FloatRange(1e-6, 1.0), default=1e-4, show_default=True)
 @click.option("--hidden", type=click.IntRange(4, 1024), default=128, show_default=True)
 @click.option("--holdout-houses", type=click.IntRange(1, 10000), default=20, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)

@@ -43,7 +43,7 @@ class FrontierTrainConfig:
 
     epochs: int = 40
     batch_size: int = 512
-    lr: float = 1e-3
+    lr: float = 1e-4
     weight_decay: float = 1e-3
     hidden: int = 128
     dropout: float = 0.3
@@ -200,7 +200,9 @@ def train_frontier_prior(data_dirs: list[Path], out_path: Path, cfg: FrontierTra
     seeds = np.unique(data.houses)
     if not 1 <= cfg.holdout_houses < seeds.size:
         raise FrontierDataError(f"--holdout-houses {cfg.holdout_houses}: need 1..{seeds.size - 1}")
-    held_seeds = seeds[np.unique(np.linspace(0, seeds.size - 1, cfg.holdout_houses).round())]
+    held_seeds = seeds[
+        np.unique(np.linspace(0, seeds.size - 1, cfg.holdout_houses).round().astype(int))
+    ]
     ho = np.isin(data.houses, held_seeds.astype(seeds.dtype))
     tr = ~ho
     x, y = data.features, data.labels / METRES_PER_UNIT

@@ -83,6 +83,7 @@ config:
       patrol_when_explored: true
       patrol_min_distance_m: 2.0
       patrol_reached_m: 0.5
+      frontier_prior: none
     planner:
       plan_cell_m: 0.1
       plan_window_m: 24.0
