@@ -36,7 +36,7 @@ class Row:
 
 # headline runs, in table order; a run missing from results/ is an error, not a gap
 ROWS = (
-    Row("val", "full", "full (paper agent, `prior` scorer)"),
+    Row("val", "full", "full (`prior` scorer + learned frontier prior)"),
     Row("val", "frontier", "frontier (nearest frontier, no VLM)"),
     Row("val", "random", "random (random walk + detector)"),
     Row("val", "oracle", "oracle (geodesic shortest path)", perceives=False),
@@ -48,8 +48,8 @@ ROWS = (
     Row("val", "full_storeys_gt_noisy", "full_storeys"),
     Row("val", "frontier_storeys_gt_noisy", "frontier_storeys"),
     Row("val", "oracle_ranked_storeys_gt_noisy", "oracle_ranked_storeys (privileged ceiling)"),
-    Row("val", "full_storeys_oracle_gt_noisy", "full_storeys, `--vlm oracle` (privileged)"),
-    Row("val_v1", "full", "full (paper agent, `prior` scorer)"),
+    Row("val", "full_storeys_oracle_gt_noisy", "full_storeys, `--vlm oracle`, value map alone (privileged)"),
+    Row("val_v1", "full", "full (`prior` scorer + learned frontier prior)"),
     Row("val_v1", "frontier", "frontier (nearest frontier, no VLM)"),
     Row("val_v1", "random", "random (random walk + detector)"),
 )
