@@ -48,7 +48,11 @@ ROWS = (
     Row("val", "full_storeys_gt_noisy", "full_storeys"),
     Row("val", "frontier_storeys_gt_noisy", "frontier_storeys"),
     Row("val", "oracle_ranked_storeys_gt_noisy", "oracle_ranked_storeys (privileged ceiling)"),
-    Row("val", "full_storeys_oracle_gt_noisy", "full_storeys, `--vlm oracle`, value map alone (privileged)"),
+    Row(
+        "val",
+        "full_storeys_oracle_gt_noisy",
+        "full_storeys, `--vlm oracle`, value map alone (privileged)",
+    ),
     Row("val_v1", "full", "full (`prior` scorer + learned frontier prior)"),
     Row("val_v1", "frontier", "frontier (nearest frontier, no VLM)"),
     Row("val_v1", "random", "random (random walk + detector)"),
