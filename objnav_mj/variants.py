@@ -56,7 +56,12 @@ def _table(*entries: Any) -> dict[str, Any]:  # noqa: ANN401 - any entry type wi
 
 
 AGENT_VARIANTS: dict[str, VariantEntry] = _table(
-    VariantEntry("full", "frontiers ranked by the VLM value map (the paper's agent)", True),
+    VariantEntry(
+        "full",
+        "frontiers ranked by the learned frontier prior and the VLM value map "
+        "(the paper's agent with exploration.frontier_prior=none)",
+        True,
+    ),
     VariantEntry("frontier", "nearest-frontier exploration, no VLM (baseline)", False),
     VariantEntry("random", "random walk with the same detector and goal mode (baseline)", False),
     VariantEntry(
