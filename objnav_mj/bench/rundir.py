@@ -394,11 +394,14 @@ def check_compatible(
             f"{why} {path}); use another --out"
         )
     old_prior = doc.get("data", {}).get("frontier_prior_sha256")
-    if old_prior != frontier_prior_sha256(config):
-        raise RunDirError(
-            f"{run_dir} may hold results of another frontier prior model (frontier prior "
-            f"sha256 differs from {path}); use another --out"
+    new_prior = frontier_prior_sha256(config)
+    if old_prior != new_prior:
+        why = (
+            "another frontier prior model (frontier prior sha256 differs from"
+            if old_prior and new_prior
+            else "another frontier ranking (the learned frontier prior is on in one and off in"
         )
+        raise RunDirError(f"{run_dir} may hold results of {why} {path}); use another --out")
     old_agent = doc.get("data", {}).get("agent_source")
     new_agent = agent_source(config)
     if not _same_agent(old_agent, new_agent):

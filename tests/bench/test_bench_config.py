@@ -62,7 +62,9 @@ def test_every_shipped_config_loads_and_differs_where_it_should():
     assert cfgs["no_cot"].agent.prompt_level == "none"
     assert cfgs["no_action_history"].agent.use_action_history is False
     assert cfgs["no_obstacle_map"].agent.use_map_image is False
-    assert identity_dict(cfgs["prompt_full"]) == identity_dict(cfgs["full"])
+    assert identity_dict(cfgs["prompt_full"]) == identity_dict(cfgs["full_paper"])
+    assert cfgs["full"].agent.exploration.frontier_prior == "learned"
+    assert cfgs["full_paper"].agent.exploration.frontier_prior == "none"
     assert identity_dict(cfgs["prompt_none"]) == identity_dict(cfgs["no_cot"])
     assert cfgs["oracle"].oracle and cfgs["random"].agent.variant == "random"
 

@@ -85,9 +85,10 @@ def test_a_file_setting_one_field_both_ways_is_one_line_error(tmp_path):
 
 
 def test_a_run_made_with_a_flat_config_resumes_under_the_sectioned_form(tmp_path):
-    run = tmp_path / "full"
-    run.mkdir()
-    shutil.copy(RESULTS / "mini_v1" / "full" / "config.yaml", run / "config.yaml")
+    run = tmp_path / "frontier"
+    run.mkdir()  # a committed run whose config.yaml is in the flat form
+    shutil.copy(RESULTS / "mini_v1" / "frontier" / "config.yaml", run / "config.yaml")
+    assert "goal" not in yaml.safe_load((run / "config.yaml").read_text())["config"]["agent"]
     episodes = data_root() / "episodes" / "mini_v1.json.gz"
     sectioned = tmp_path / "sectioned.yaml"
     sectioned.write_text(yaml.safe_dump(resolved_dict(load_run_config(run))))

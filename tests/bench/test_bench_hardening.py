@@ -472,3 +472,33 @@ def test_a_retrained_detector_does_not_resume_an_older_run(tmp_path, mini_split)
     (out / CONFIG_FILE).write_text(yaml.safe_dump(doc))
     with pytest.raises(RunDirError, match="not recorded"):
         check_compatible(out, learned, mini_split.episodes)
+
+
+def test_a_retrained_frontier_prior_does_not_resume_an_older_run(tmp_path, mini_split):
+    """The frontier prior's weights are part of a full run's identity, as the detector's:
+    other weights, or the prior switched off, -> refused; frontier runs carry no digest."""
+    import shutil
+
+    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL, card_path_for
+
+    model = tmp_path / "m" / "frontier_prior.onnx"
+    model.parent.mkdir()
+    shutil.copy(DEFAULT_MODEL, model)
+    shutil.copy(card_path_for(DEFAULT_MODEL), card_path_for(model))
+    full = _config(mini_split, "agent.variant=full", f"agent.prior_model_path={model}")
+    out = tmp_path / "run"
+    prepare_run_dir(out, full, mini_split.episodes)
+    release_run_dir(out)
+    assert "frontier_prior_sha256" in (out / CONFIG_FILE).read_text()
+    check_compatible(out, full, mini_split.episodes)  # same weights: resumes
+    card = json.loads(card_path_for(model).read_text())
+    card_path_for(model).write_text(json.dumps({**card, "best_epoch": -1}))
+    with pytest.raises(RunDirError, match=r"another frontier prior model.*config\.yaml"):
+        check_compatible(out, full, mini_split.episodes)
+    off = _config(mini_split, "agent.variant=full", "agent.frontier_prior=none")
+    with pytest.raises(RunDirError):
+        check_compatible(out, off, mini_split.episodes)
+    plain = tmp_path / "plain"
+    prepare_run_dir(plain, _config(mini_split, "agent.variant=frontier"), mini_split.episodes)
+    release_run_dir(plain)
+    assert "frontier_prior_sha256" not in (plain / CONFIG_FILE).read_text()
