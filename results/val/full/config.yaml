@@ -83,6 +83,11 @@ config:
       patrol_when_explored: true
       patrol_min_distance_m: 2.0
       patrol_reached_m: 0.5
+      frontier_prior: learned
+      prior_model_path: null
+      prior_weight: 1.0
+      value_weight_m: 0.0
+      prior_hysteresis_m: 0.5
     planner:
       plan_cell_m: 0.1
       plan_window_m: 24.0
@@ -275,6 +280,7 @@ data:
   episodes_sha256: 9f78f6a3af47dfeedf458e316df8eac5c3b046a7e899cda393c957c61b0ed413
   scenes_sha256: fd2b187381a9d05e3baa5022e7433d682fe323f495d331cdc9609884c5f33287
   detector_sha256: 8c5ad5e51be8258e2d2c3f4915afa5850cb2ff5b3094f7660308d8f90de77915
+  frontier_prior_sha256: 5d6530a29892a98e5208c32acc13b4b0a30e01ed81525c65fb7328f2beac31dd
 software:
   python: 3.11.7
   objnav-mj: 0.1.0
@@ -283,6 +289,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: 18f9c2f7cc0569cd801309be658e8cb91137e8d0
+  git_commit: a6543b186e2b1f2dbeac25beed00bc57a31f4416
   scene_generator: 2.1.0
-created_utc: '2026-12-24T05:40:39Z'
+created_utc: '2026-12-24T08:44:29Z'
