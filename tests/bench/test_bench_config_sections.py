@@ -43,7 +43,7 @@ def test_committed_configs_found_in_both_forms():
     assert len(COMMITTED) >= 20
     flat = [p for p in COMMITTED if "stop_radius_m" in _flat_agent(p)]
     sectioned = [p for p in COMMITTED if "stop_radius_m" in _flat_agent(p).get("goal", {})]
-    assert len(flat) >= 10 and sectioned
+    assert len(flat) >= 5 and len(sectioned) >= 5
 
 
 @pytest.mark.parametrize("path", COMMITTED, ids=lambda p: str(p.relative_to(RESULTS)))
