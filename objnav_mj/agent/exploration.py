@@ -43,7 +43,12 @@ from objnav_mj.agent.planner import (
     pooled_values,
     turn_towards,
 )
-from objnav_mj.agent.selection import is_blacklisted, query_value_map, select_waypoint
+from objnav_mj.agent.selection import (
+    is_blacklisted,
+    keep_unless_beaten,
+    query_value_map,
+    select_waypoint,
+)
 from objnav_mj.agent.side_flights import find_side_flights
 from objnav_mj.agent.state import EpisodeState
 from objnav_mj.constants import wrap_angle
@@ -499,14 +504,16 @@ class PriorRankedFrontier(ValueMapFrontier):
     def choose(self, frontiers: list[Frontier]) -> Frontier | None:
         """The shortest total; the current waypoint's frontier unless beaten by the margin."""
         best = max(frontiers, key=lambda f: (f.value, -f.distance), default=None)
-        previous = self.state.navigator.waypoint
-        if best is None or previous is None:
-            return best
-        same = min(frontiers, key=lambda f: math.dist(f.xy, previous))
+        if best is None:
+            return None
         cfg = self.state.config.exploration
-        if math.dist(same.xy, previous) > cfg.blacklist_radius_m + 0.5:
-            return best
-        return best if best.value > same.value + cfg.prior_hysteresis_m else same
+        return keep_unless_beaten(
+            frontiers,
+            best,
+            self.state.navigator.waypoint,
+            cfg.prior_hysteresis_m,
+            cfg.blacklist_radius_m,
+        )
 
 
 class RandomWalk(ExplorationStrategy):

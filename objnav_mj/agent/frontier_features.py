@@ -89,11 +89,10 @@ class SelectionView:
     sightings: Sightings
 
 
-def _box_shares(grid: PlanGrid, layer: np.ndarray, xy: np.ndarray, half_m: float) -> np.ndarray:
-    """Share of `layer` cells in the box of half side `half_m` around each point (cells outside
-    the window count as unknown-free)."""
-    integral = cv2.integral(layer.astype(np.uint8))
-    h, w = layer.shape
+def _box_shares(grid: PlanGrid, integral: np.ndarray, xy: np.ndarray, half_m: float) -> np.ndarray:
+    """Share of a layer's cells (given as its `cv2.integral`) in the box of half side `half_m`
+    around each point (cells outside the window count as unknown-free)."""
+    h, w = integral.shape[0] - 1, integral.shape[1] - 1
     k = max(int(round(half_m / grid.cell_m)), 1)
     rows, cols = grid.to_cells(xy[:, 0], xy[:, 1])
     r0, r1 = np.clip(rows - k, 0, h), np.clip(rows + k + 1, 0, h)
@@ -114,8 +113,9 @@ def frontier_features(
     rel = xy - view.gps[None, :2]
     line = np.hypot(rel[:, 0], rel[:, 1])
     bearing = np.arctan2(rel[:, 1], rel[:, 0]) - view.heading
-    obstacle = ~grid.navigable & ~grid.unknown
-    boxes = [_box_shares(grid, grid.unknown, xy, b) for b in BOX_M]
+    unknown = cv2.integral(grid.unknown.astype(np.uint8))
+    obstacle = cv2.integral((~grid.navigable & ~grid.unknown).astype(np.uint8))
+    boxes = [_box_shares(grid, unknown, xy, b) for b in BOX_M]
     boxes += [_box_shares(grid, obstacle, xy, b) for b in BOX_M]
     known_r, known_c = np.nonzero(~grid.unknown)
     area = known_r.size * grid.cell_m**2

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from objnav_mj.agent.frontier_features import FrontierFeatureSpec
+from objnav_mj.agent.learned_detector import card_path_for
 from objnav_mj.errors import ObjnavError
 from objnav_mj.safe_io import parse_json, read_regular
 
@@ -58,11 +59,6 @@ class FrontierPriorCard:
         if not np.isfinite(scale) or scale <= 0:
             raise FrontierPriorError(f"{path}: metres_per_unit {scale} must be > 0")
         return cls(spec, scale, raw)
-
-
-def card_path_for(model: Path) -> Path:
-    """The card of a model file: same name, .json."""
-    return Path(model).with_suffix(".json")
 
 
 class FrontierPrior:

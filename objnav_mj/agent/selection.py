@@ -52,6 +52,20 @@ def select_waypoint(
     best = ranked[0].value
     ties = [f for f in ranked if f.value >= best - config.value_tie_margin]
     proposal = min(ties, key=lambda f: f.distance)
+    return keep_unless_beaten(
+        frontiers, proposal, previous_xy, config.hysteresis_margin, config.blacklist_radius_m
+    )
+
+
+def keep_unless_beaten(
+    frontiers: list[Frontier],
+    proposal: Frontier,
+    previous_xy: tuple[float, float] | None,
+    margin: float,
+    blacklist_radius_m: float,
+) -> Frontier:
+    """Hysteresis: the frontier nearest the previous waypoint (within `blacklist_radius_m` +
+    0.5 m of it) is kept unless the proposal's value beats it by more than `margin`."""
     if previous_xy is None:
         return proposal
     same = min(
@@ -59,8 +73,8 @@ def select_waypoint(
         key=lambda f: math.hypot(f.xy[0] - previous_xy[0], f.xy[1] - previous_xy[1]),
     )
     gap = math.hypot(same.xy[0] - previous_xy[0], same.xy[1] - previous_xy[1])
-    if gap > config.blacklist_radius_m + 0.5:
+    if gap > blacklist_radius_m + 0.5:
         return proposal
-    if proposal.value > same.value + config.hysteresis_margin:
+    if proposal.value > same.value + margin:
         return proposal
     return same

@@ -190,9 +190,15 @@ def detector_sha256(config: RunConfig) -> str | None:
     retrained weights under the same configuration must not resume an older run."""
     if config.oracle or config.agent_factory is not None or config.agent.detector.kind != "learned":
         return None
-    from objnav_mj.agent.learned_detector import card_path_for, model_file
+    from objnav_mj.agent.learned_detector import model_file
 
-    model = model_file(config.agent.detector.model_path)
+    return _model_digest(model_file(config.agent.detector.model_path))
+
+
+def _model_digest(model: Path) -> str:
+    """Digest of an ONNX model file and its card (the .json beside it), whichever exist."""
+    from objnav_mj.agent.learned_detector import card_path_for
+
     h = hashlib.sha256()
     for path in (model, card_path_for(model)):
         if path.is_file():
@@ -211,15 +217,10 @@ def frontier_prior_sha256(config: RunConfig) -> str | None:
         or agent.exploration.frontier_prior != "learned"
     ):
         return None
-    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL, card_path_for
+    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL
 
     path = agent.exploration.prior_model_path
-    model = DEFAULT_MODEL if path is None else Path(path)
-    h = hashlib.sha256()
-    for p in (model, card_path_for(model)):
-        if p.is_file():
-            h.update(p.name.encode() + b"\0" + sha256_file(p).encode())
-    return h.hexdigest()
+    return _model_digest(DEFAULT_MODEL if path is None else Path(path))
 
 
 def agent_source(config: RunConfig) -> dict[str, str] | None:

@@ -26,9 +26,9 @@ import torch
 from objnav_mj.agent.frontier_features import FrontierFeatureSpec
 from objnav_mj.agent.frontier_prior import card_path_for
 from objnav_mj.perception.frontier_data import FrontierDataError
+from objnav_mj.perception.scorer_train import export_mlp
 from objnav_mj.safe_io import parse_json, read_regular
 
-OPSET = 17
 MODEL_NAME = "frontier-prior-mlp-v1"
 INPUT_NAME = "features"
 OUTPUT_NAME = "metres"
@@ -248,17 +248,7 @@ def train_frontier_prior(data_dirs: list[Path], out_path: Path, cfg: FrontierTra
     with torch.no_grad():
         pred = net(xh).numpy()[:, 0] * METRES_PER_UNIT
     out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    torch.onnx.export(
-        net,
-        torch.zeros(1, spec.size),
-        str(out_path),
-        input_names=[INPUT_NAME],
-        output_names=[OUTPUT_NAME],
-        dynamic_axes={INPUT_NAME: {0: "n"}, OUTPUT_NAME: {0: "n"}},
-        opset_version=OPSET,
-        dynamo=False,
-    )
+    export_mlp(net, spec.size, out_path, INPUT_NAME, OUTPUT_NAME)
     card = {
         "model": MODEL_NAME,
         "categories": list(spec.categories),

@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from objnav_mj.constants import SCORE_KEYS
+from objnav_mj.perception.export import OPSET
 from objnav_mj.perception.scorer_data import Sample, ScorerDataError, load_samples
 from objnav_mj.vlm.backends.learned import INPUT_NAME, OUTPUT_NAME, card_path_for
 from objnav_mj.vlm.context_io import context_from_dict
@@ -34,7 +35,6 @@ from objnav_mj.vlm.scorer_features import (
     mirror_labels,
 )
 
-OPSET = 17
 MODEL_NAME = "learned-scorer-mlp-v1"
 
 
@@ -76,6 +76,23 @@ class ScorerNet(torch.nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         """(N, D) features -> (N, 4) scores."""
         return torch.sigmoid(self.net((x - self.mean) / self.std))
+
+
+def export_mlp(
+    net: torch.nn.Module, size: int, out_path: Path, input_name: str, output_name: str
+) -> None:
+    """Export a (N, size) -> (N, k) network to ONNX with a dynamic batch axis."""
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    torch.onnx.export(
+        net,
+        torch.zeros(1, size),
+        str(out_path),
+        input_names=[input_name],
+        output_names=[output_name],
+        dynamic_axes={input_name: {0: "n"}, output_name: {0: "n"}},
+        opset_version=OPSET,
+        dynamo=False,
+    )
 
 
 def vocabulary(samples: list[Sample]) -> tuple[str, ...]:
@@ -175,17 +192,7 @@ def train_scorer(data_dir: Path, out_path: Path, cfg: ScorerTrainConfig) -> dict
         pred = net(xh_t).numpy()
     held = [s for s, h in zip(samples, ho, strict=True) if h]
     out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    torch.onnx.export(
-        net,
-        torch.zeros(1, spec.size),
-        str(out_path),
-        input_names=[INPUT_NAME],
-        output_names=[OUTPUT_NAME],
-        dynamic_axes={INPUT_NAME: {0: "n"}, OUTPUT_NAME: {0: "n"}},
-        opset_version=OPSET,
-        dynamo=False,
-    )
+    export_mlp(net, spec.size, out_path, INPUT_NAME, OUTPUT_NAME)
     seeds = np.unique(houses)
     card = {
         "model": MODEL_NAME,
