@@ -1,12 +1,17 @@
-"""Write the README's results table from the committed reference runs under results/.
+"""Write the README's results table and the three tiers' table from the committed reference
+runs under results/.
 
-    python scripts/readme_tables.py            # rewrite the table in README.md
-    python scripts/readme_tables.py --check    # exit 1 if README.md disagrees with results/
+    python scripts/readme_tables.py            # rewrite the table in README.md, results/tiers.md
+    python scripts/readme_tables.py --check    # exit 1 if either disagrees with results/
 
-Each row is one committed run directory, results/<split>/<run>/: its N, SR and SPL with their
-95% CIs come from report/overall.csv (which scripts/check_reference_results.py regenerates from
-the run's records) and its detector from config.yaml. The table sits between two marker
-comments in README.md, so that no figure in it is typed by hand.
+Each README row is one committed run directory, results/<split>/<run>/: its N, SR and SPL with
+their 95% CIs come from report/overall.csv (which scripts/check_reference_results.py
+regenerates from the run's records) and its detector from config.yaml. The table sits between
+two marker comments in README.md, so that no figure in it is typed by hand.
+
+results/tiers.md is the paper's Table 1 in shape: one row per agent and detector, one SR / SPL
+column pair per tier (`val_v1` easy, `val` HM3D-like, `val_hard` MP3D-like), and the paper's
+own figures (Gibson, HM3D, MP3D) as a first row for scale, not for comparison.
 """
 
 from __future__ import annotations
@@ -57,6 +62,33 @@ ROWS = (
     Row("val_v1", "frontier", "frontier (nearest frontier, no VLM)"),
     Row("val_v1", "random", "random (random walk + detector)"),
 )
+
+
+@dataclass(frozen=True)
+class TierRow:
+    """One row of the tiers' table: an agent with one detector, its run on each tier (None:
+    not run on that tier)."""
+
+    agent: str
+    detector: str
+    runs: tuple[str | None, str | None, str | None]
+
+
+TIERS = (("val_v1", "easy"), ("val", "HM3D-like"), ("val_hard", "MP3D-like"))
+"""The tiers' splits, in column order, and what each stands for."""
+PAPER_ROW = ("Gibson", "80.2", "53.0", "HM3D", "54.3", "31.1", "MP3D", "36.0", "17.7")
+"""The paper's Table 1 (its agent in Habitat, LLaVA-1.6 7B): dataset, SR, SPL per column."""
+TIER_ROWS = (
+    TierRow("random walk + detector", "learned", (None, "random", "random")),
+    TierRow("frontier (nearest frontier)", "learned", (None, "frontier", "frontier")),
+    TierRow("full (`prior` scorer + frontier prior)", "learned", (None, "full", "full")),
+    TierRow("random walk + detector", "gt_noisy", ("random", "random_gt_noisy", None)),
+    TierRow("frontier (nearest frontier)", "gt_noisy", ("frontier", "frontier_gt_noisy", None)),
+    TierRow("full (`prior` scorer + frontier prior)", "gt_noisy", ("full", "full_gt_noisy", None)),
+    TierRow("oracle (geodesic shortest path)", "none", (None, "oracle", "oracle")),
+)
+TIERS_FILE = "tiers.md"
+
 HEADER = (
     "| split | run | detector | N | SR (%) | SR 95% CI | SPL (%) | SPL 95% CI |",
     "| --- | --- | --- | --- | --- | --- | --- | --- |",
@@ -99,6 +131,51 @@ def table(results: Path) -> str:
     return "\n".join(lines)
 
 
+def _tier_cell(results: Path, split: str, run: str | None, detector: str) -> str:
+    if run is None:
+        return "- | -"
+    run_dir = results / split / run
+    if detector != "none":
+        kind = yaml.safe_load((run_dir / "config.yaml").read_text())["config"]["agent"]
+        if kind["detector"]["kind"] != detector:
+            raise TableError(
+                f"{run_dir}/config.yaml: detector {kind['detector']['kind']!r}, but the tiers' "
+                f"table lists it under {detector!r}"
+            )
+    o = _overall(run_dir)
+    return (
+        f"{o['SR']:.1f} ({o['SR_lo']:.1f}-{o['SR_hi']:.1f}) "
+        f"| {o['SPL']:.1f} ({o['SPL_lo']:.1f}-{o['SPL_hi']:.1f})"
+    )
+
+
+def tiers_table(results: Path) -> str:
+    """results/tiers.md: the three tiers side by side, with 95% CIs, as Markdown."""
+    columns = " | ".join(f"`{split}` ({what}) SR | SPL" for split, what in TIERS)
+    paper = PAPER_ROW
+    lines = [
+        "# The three tiers (the paper's Table 1 in shape)",
+        "",
+        "SR and SPL in %, 95% CIs in brackets (Wilson for SR, bootstrap for SPL); offline "
+        "`prior` scorer, 2-D GPS, 500 steps. `-`: not run on that tier. The first row is "
+        "the paper's Table 1 (Habitat, LLaVA-1.6 7B), for scale only: other houses, another "
+        "simulator, a real VLM. Written by `python scripts/readme_tables.py` from the runs' "
+        "report/overall.csv.",
+        "",
+        f"| agent | detector | {columns} |",
+        "| --- | --- |" + " --- | --- |" * len(TIERS),
+        f"| paper: VLM value map ({paper[0]} / {paper[3]} / {paper[6]}) | LLaVA-1.6 "
+        f"| {paper[1]} | {paper[2]} | {paper[4]} | {paper[5]} | {paper[7]} | {paper[8]} |",
+    ]
+    for row in TIER_ROWS:
+        cells = " | ".join(
+            _tier_cell(results, split, run, row.detector)
+            for (split, _), run in zip(TIERS, row.runs, strict=True)
+        )
+        lines.append(f"| {row.agent} | `{row.detector}` | {cells} |")
+    return "\n".join(lines) + "\n"
+
+
 def with_table(readme: str, results: Path) -> str:
     """README text with the block between the markers replaced by the generated table."""
     if readme.count(BEGIN) != 1 or readme.count(END) != 1:
@@ -115,20 +192,27 @@ def main_cli(argv: list[str] | None = None) -> int:
     ap.add_argument("--readme", type=Path, default=ROOT / "README.md")
     ap.add_argument("--results", type=Path, default=ROOT / "results")
     args = ap.parse_args(argv)
+    tiers_path = args.results / TIERS_FILE
     try:
         text = args.readme.read_text()
         new = with_table(text, args.results)
+        tiers_old = tiers_path.read_text() if tiers_path.is_file() else ""
+        tiers_new = tiers_table(args.results)
     except (TableError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    if new == text:
-        print(f"{args.readme}: results table up to date")
+    written = ((args.readme, text, new), (tiers_path, tiers_old, tiers_new))
+    stale = [(path, fresh) for path, old, fresh in written if fresh != old]
+    if not stale:
+        print(f"{args.readme}, {tiers_path}: results tables up to date")
         return 0
     if args.check:
-        print(f"{args.readme}: results table differs from results/; run {Path(__file__).name}")
+        for path, _ in stale:
+            print(f"{path}: results table differs from results/; run {Path(__file__).name}")
         return 1
-    args.readme.write_text(new)
-    print(f"{args.readme}: results table written")
+    for path, new_text in stale:
+        path.write_text(new_text)
+        print(f"{path}: results table written")
     return 0
 
 

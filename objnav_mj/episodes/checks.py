@@ -2,8 +2,9 @@
 rejects easy starts) and `split-stats` (which reports them), so both measure the same thing.
 
 - `goal_visible_from_start`: rays from the start camera over a full 360 deg turn, at the
-  sensor's vertical field of view and up to its range (`max_depth`), with the angular step of
-  `pixel_stride` pixels; True when any ray first hits an instance of the goal category.
+  sensor's vertical field of view and up to its range (`max_depth`, or a range given: the
+  camera renders farther than it measures depth), with the angular step of `pixel_stride`
+  pixels; True when any ray first hits an instance of the goal category.
 - `room_at` / `start_room_has_goal`: the metadata room (on the start's storey) holding the
   start, and whether a goal instance stands in it.
 """
@@ -36,15 +37,20 @@ def _ray_directions(world: World, stride: int) -> np.ndarray:
 
 
 def goal_visible_from_start(
-    world: World, start_xyz: tuple[float, float, float], instance_ids: list[int], stride: int = 0
+    world: World,
+    start_xyz: tuple[float, float, float],
+    instance_ids: list[int],
+    stride: int = 0,
+    max_range: float | None = None,
 ) -> bool:
     """Whether any of the instances is the first thing hit by a camera ray from the start over
-    a full turn (within the depth range)."""
+    a full turn (within `max_range`, by default the sensor's depth range)."""
     scene, cfg = world.scene, world.config
+    reach = cfg.max_depth if max_range is None else max_range
     dirs = _ray_directions(world, stride or PIXEL_STRIDE)
     eye = np.array([start_xyz[0], start_xyz[1], start_xyz[2] + cfg.camera_height])
-    geomid, dist = first_hits(scene, eye, dirs, cfg.max_depth)
-    hit = geomid[(geomid >= 0) & (dist <= cfg.max_depth)]
+    geomid, dist = first_hits(scene, eye, dirs, reach)
+    hit = geomid[(geomid >= 0) & (dist <= reach)]
     return bool(np.isin(scene.geom_instance[hit], list(instance_ids)).any())
 
 

@@ -71,8 +71,7 @@ def generate_episodes(
     scenes' generator version; any failure is one line (exit 2)."""
     from objnav_mj.cli_support import one_line
     from objnav_mj.episodes.sampler_choice import choose_sampler, scene_sampling
-    from objnav_mj.episodes.sampling import SamplingConfig, generate_episodes_for_dir
-    from objnav_mj.episodes.sampling_v2 import SamplingConfigV2
+    from objnav_mj.episodes.sampling import generate_episodes_for_dir, sampler_recipe
     from objnav_mj.episodes.schema import save_episodes
     from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSIONS
     from objnav_mj.errors import ObjnavError
@@ -90,7 +89,6 @@ def generate_episodes(
         for key, value in (("min_geodesic", min_geodesic), ("max_geodesic", max_geodesic)):
             if value is not None:
                 fields[key] = value
-        make_config = SamplingConfig
     else:
         given = [
             n
@@ -100,11 +98,10 @@ def generate_episodes(
         if given:
             fail(
                 f"{' and '.join(given)} set sampler 1's d0 range, but these scenes are sampled "
-                "by sampler 2 (its d0 strata are fixed); leave them out"
+                f"by sampler {number} (its d0 strata are fixed); leave them out"
             )
-        make_config = SamplingConfigV2
     try:
-        sampling = make_config(**fields)
+        sampling = sampler_recipe(number).config(**fields)
     except ValueError as exc:  # pydantic's ValidationError: a bad --categories or range
         fail(f"bad sampling option: {one_line(exc)}")
     if not no_validate:

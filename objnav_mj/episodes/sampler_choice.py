@@ -3,7 +3,8 @@
 A generated house's sidecar records its scene generator's version (`generator_version`,
 e.g. "2.1.0"); its major number names the generator, and `SAMPLER_OF_GENERATOR` the episode
 sampler written for its houses (sampler 1: one storey, the v1 splits; sampler 2: storeys, d0
-strata, cross-storey episodes, for generators 2 and 3). Scenes without a generator version
+strata, cross-storey episodes, for generator 2; sampler 3: the same rules with a farther start
+visibility check, for generator 3). Scenes without a generator version
 (hand-written, or metadata derived from the MJCF) take sampler 1 unless one has more than one
 storey, which only sampler 2 can sample. An explicit sampler
 that contradicts the scenes is refused rather than run: the v1 sampler on a two-storey house

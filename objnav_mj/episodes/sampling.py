@@ -3,7 +3,8 @@
 A sampler version is a `SamplerRecipe`: a function sampling one house from a typed `SceneJob`
 (jobs.py) and, optionally, a split-wide planner that gives each house's job its share of a plan
 before the houses are sampled (v2's category and d0-strata quotas). Version 1 is
-`sampling_v1.py`, version 2 `sampling_v2.py`; a new version is a new recipe registered here.
+`sampling_v1.py`, version 2 `sampling_v2.py`, version 3 (the hard tier's) the v2 rules with a
+farther-reaching start visibility check; a new version is a new recipe registered here.
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ class SamplerRecipe:
     number: int
     version: str
     sample_house: HouseSampler
+    config: type[BaseModel]
+    """The sampler's config model (its defaults are the version's rules)."""
     plan_split: SplitPlanner | None = None
 
 
@@ -72,10 +75,25 @@ def sampler_recipe(number: int) -> SamplerRecipe:
         ) from None
 
 
-register_sampler(SamplerRecipe(1, EPISODE_GENERATOR_VERSIONS[1], sampling_v1.sample_house))
+register_sampler(
+    SamplerRecipe(1, EPISODE_GENERATOR_VERSIONS[1], sampling_v1.sample_house, SamplingConfig)
+)
 register_sampler(
     SamplerRecipe(
-        2, EPISODE_GENERATOR_VERSIONS[2], sampling_v2.sample_house, sampling_v2.plan_houses
+        2,
+        EPISODE_GENERATOR_VERSIONS[2],
+        sampling_v2.sample_house,
+        sampling_v2.SamplingConfigV2,
+        sampling_v2.plan_houses,
+    )
+)
+register_sampler(
+    SamplerRecipe(
+        3,
+        EPISODE_GENERATOR_VERSIONS[3],
+        sampling_v2.sample_house_v3,
+        sampling_v2.SamplingConfigV3,
+        sampling_v2.plan_houses,
     )
 )
 

@@ -90,6 +90,12 @@ class SamplingConfigV2(BaseModel):
     """Weighted A* for the start's reachability check (it needs a path, not the shortest): 5-8x
     fewer expansions in two-storey houses. The frozen val and mini episodes come out byte for
     byte as with the exact search (1.0)."""
+    visibility_range_m: float | None = Field(None, gt=0.0, le=1000.0)
+    """How far the start's visibility rays reach; None: the sensor's depth range (`max_depth`,
+    5 m), which is what the v2 splits were sampled with. The camera renders farther than its
+    depth range, so a goal 8 m away down a corridor shows in the RGB and semantic images."""
+    visibility_stride_px: int = Field(4, ge=1, le=32)
+    """Angular step of the visibility rays in pixels (4: the v2 splits)."""
 
     @model_validator(mode="after")
     def _weights_match_strata(self) -> SamplingConfigV2:
@@ -297,7 +303,13 @@ def _sample_one(
                 continue
             if start_room_has_goal(world, (xy[0], xy[1]), k, ids):
                 continue
-            if goal_visible_from_start(world, (xy[0], xy[1], z), ids):
+            if goal_visible_from_start(
+                world,
+                (xy[0], xy[1], z),
+                ids,
+                cfg.visibility_stride_px,
+                cfg.visibility_range_m,
+            ):
                 continue
             yaw = float(rng.uniform(-math.pi, math.pi))
             if cfg.check_plan and not plan_actions(
@@ -325,10 +337,34 @@ def _sample_one(
     return None
 
 
+class SamplingConfigV3(SamplingConfigV2):
+    """Sampler 3, the hard tier's: the v2 rules, with the start's visibility rays reaching as
+    far as the camera renders (any distance in a house) at a 2-pixel step. With the v2 check
+    (5 m, 4 pixels) 5.7% of the first `val_hard` episodes showed a goal pixel during a rendered
+    turn at their start, every one farther than 5 m; this check finds all of them."""
+
+    visibility_range_m: float | None = Field(100.0, gt=0.0, le=1000.0)
+    visibility_stride_px: int = Field(2, ge=1, le=32)
+
+
 def sample_house(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
     """The v2 sampler on one house's job: its share of the split's plan when planned (v2
     defaults when `job.sampling` is not a v2 config)."""
-    v2 = job.sampling if isinstance(job.sampling, SamplingConfigV2) else SamplingConfigV2()
+    return _sample_planned_house(world, job, rng, SamplingConfigV2)
+
+
+def sample_house_v3(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
+    """Sampler 3 on one house's job (v3 defaults when `job.sampling` is not a v2 config)."""
+    return _sample_planned_house(world, job, rng, SamplingConfigV3)
+
+
+def _sample_planned_house(
+    world: World,
+    job: SceneJob,
+    rng: np.random.Generator,
+    defaults: type[SamplingConfigV2],
+) -> list[Episode]:
+    v2 = job.sampling if isinstance(job.sampling, SamplingConfigV2) else defaults()
     plan = job.plan
     return sample_scene_episodes_v2(
         world,

@@ -51,7 +51,7 @@ class SplitSpec(BaseModel):
     episode_seed: int
     frozen: bool = True
     scene_generator: Literal[1, 2, 3] = 1
-    episode_sampler: Literal[1, 2] = 1
+    episode_sampler: Literal[1, 2, 3] = 1
     scenes: Literal["committed", "materialise"] = "committed"
     scene_ids_dir: str | None = None
 

@@ -36,9 +36,9 @@ def test_the_generator_version_picks_the_sampler():
     assert choose_sampler([scene("byo.xml", "derived from the MJCF")]) == 1
     assert choose_sampler([scene("byo.xml", "hand-written", storeys=2)]) == 2
     assert choose_sampler([scene("a.xml", "2.1.0")], requested=2) == 2
-    # the hard tier's generator 3 is sampled with the v2 rules, one storey or three
-    assert choose_sampler([scene("a.xml", "3.0.0"), scene("b.xml", "3.0.0", 3)]) == 2
-    assert choose_sampler([scene("a.xml", "3.0.0")]) == 2
+    # the hard tier (generator 3) has sampler 3: the v2 rules, a farther visibility check
+    assert choose_sampler([scene("a.xml", "3.0.0"), scene("b.xml", "3.0.0", 3)]) == 3
+    assert choose_sampler([scene("a.xml", "3.0.0")]) == 3
     with pytest.raises(SamplerChoiceError, match="--sampler 1 contradicts the scenes: v3.xml"):
         choose_sampler([scene("v3.xml", "3.0.0")], requested=1)
 

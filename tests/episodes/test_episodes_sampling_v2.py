@@ -7,7 +7,11 @@ import numpy as np
 import pytest
 
 from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
-from objnav_mj.episodes.sampling_v2 import SamplingConfigV2, sample_scene_episodes_v2
+from objnav_mj.episodes.sampling_v2 import (
+    SamplingConfigV2,
+    SamplingConfigV3,
+    sample_scene_episodes_v2,
+)
 from objnav_mj.episodes.schema import episodes_to_bytes
 from objnav_mj.sim.collision import agent_collides
 
@@ -59,6 +63,18 @@ def test_visibility_check_sees_a_goal_in_plain_view(two_storey_world):
     # the bed upstairs is not visible from the ground floor
     assert not goal_visible_from_start(
         two_storey_world, (6.0, 3.5, 0.0), two_storey_world.instances_of("bed")
+    )
+
+
+def test_visibility_check_reaches_past_the_depth_range_when_asked(two_storey_world):
+    """From the house's far corner the tv is more than 5 m away: the v2 check (the depth range)
+    misses it, sampler 3's (as far as the camera renders) sees it."""
+    tv = two_storey_world.instances_of("tv_monitor")
+    corner = (0.425, 1.325, 0.0)
+    assert not goal_visible_from_start(two_storey_world, corner, tv)
+    v3 = SamplingConfigV3()
+    assert goal_visible_from_start(
+        two_storey_world, corner, tv, v3.visibility_stride_px, v3.visibility_range_m
     )
 
 

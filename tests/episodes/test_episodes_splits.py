@@ -39,7 +39,7 @@ def test_specs_have_disjoint_seeds_and_expected_sizes():
     assert len(v2["test"].seeds()) >= 200
     assert len(v2["test"].seeds()) * v2["test"].episodes_per_scene >= 1000
     hard = {n: specs[n] for n in ("val_hard", "test_hard")}  # the hard tier: generator 3
-    assert all(s.scene_generator == 3 and s.episode_sampler == 2 for s in hard.values())
+    assert all(s.scene_generator == 3 and s.episode_sampler == 3 for s in hard.values())
     assert all(s.scenes == "materialise" and s.frozen for s in hard.values())
     assert len(hard["val_hard"].seeds()) >= 60
     assert len(hard["val_hard"].seeds()) * hard["val_hard"].episodes_per_scene >= 300
@@ -79,7 +79,7 @@ def test_hard_tier_houses_regenerate_from_their_seeds(split, seed, tmp_path):
     each: `verify-split` checks them all)."""
     manifest = json.loads((data_root() / "episodes" / f"{split}.manifest.json").read_text())
     assert manifest["scene_generator_version"] == "3.0.0"
-    assert manifest["episode_generator_version"] == "2.2.0"
+    assert manifest["episode_generator_version"] == "3.0.0"
     assert (
         manifest["num_scenes"] == len(manifest["scene_seeds"]) and seed in manifest["scene_seeds"]
     )

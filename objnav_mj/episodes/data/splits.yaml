@@ -4,7 +4,8 @@
 #   2 = up to two storeys with stairs, doors, HM3D-like clutter; 3 = the hard tier: layout
 #   families, one to three storeys, more clutter).
 # episode_sampler: 1 = the v1 sampler (kept byte-identical), 2 = the harder v2 rules
-#   (docs/simulator.md, "Episodes").
+#   (docs/simulator.md, "Episodes"), 3 = the v2 rules with the start's goal visibility checked
+#   as far as the camera renders (the hard tier).
 # frozen: committed manifest + episode file; `train` is a spec generated on demand
 #   (`objnav-bench freeze-split train --root DIR`).
 # scenes: committed (scene files in git) or materialise (only the manifest is committed; the
@@ -59,12 +60,12 @@ splits:
     episodes_per_scene: 5
     episode_seed: 4100
     scene_generator: 3
-    episode_sampler: 2
+    episode_sampler: 3
     scenes: materialise
   test_hard:
     scene_seeds: "5100-5309"
     episodes_per_scene: 5
     episode_seed: 5100
     scene_generator: 3
-    episode_sampler: 2
+    episode_sampler: 3
     scenes: materialise
