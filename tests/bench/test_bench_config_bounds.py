@@ -13,6 +13,7 @@ from click.testing import CliRunner
 from objnav_mj.bench.config import build_run_config
 from objnav_mj.bench.rundir import _git_commit
 from objnav_mj.cli import main
+from tests.testkit import run_cli
 
 HUGE_HEX = "0x" + "F" * 60
 
@@ -27,9 +28,9 @@ def one_line_exit_2(res, *needles: str) -> str:
     return lines[0]
 
 
-def run_cli(out: Path, *args: str):
-    argv = ["run", "--no-progress", "--split", "mini_v1", "--agent", "random", "--out", str(out)]
-    return CliRunner().invoke(main, [*argv, *args], catch_exceptions=False)
+def run_random(out: Path, *args: str):
+    """A random-agent run on mini_v1 into `out` with extra arguments."""
+    return run_cli(["--split", "mini_v1", "--agent", "random", "--out", str(out), *args])
 
 
 @pytest.mark.parametrize(
@@ -53,7 +54,7 @@ def run_cli(out: Path, *args: str):
 )
 def test_bad_numbers_name_the_key_before_anything_is_written(tmp_path, override, key):
     out = tmp_path / "run"
-    line = one_line_exit_2(run_cli(out, override), key)
+    line = one_line_exit_2(run_random(out, override), key)
     assert len(line) < 400
     assert list(tmp_path.iterdir()) == []  # no run directory, no lock
 
@@ -62,7 +63,7 @@ def test_a_hex_integer_in_a_config_file_names_the_file_and_key(tmp_path):
     cfg = tmp_path / "cfg.yaml"
     cfg.write_text(f"seed: 7\nsim:\n  max_steps: {HUGE_HEX}\n")
     out = tmp_path / "run"
-    one_line_exit_2(run_cli(out, "--config", str(cfg)), str(cfg), "sim.max_steps")
+    one_line_exit_2(run_random(out, "--config", str(cfg)), str(cfg), "sim.max_steps")
     assert not out.exists()
 
 
@@ -76,14 +77,14 @@ def test_text_that_yaml_would_read_as_an_odd_integer_stays_text():
 def test_an_out_path_too_long_for_the_file_system_is_one_line(tmp_path, command):
     out = tmp_path / ("a" * 300)
     if command == "run":
-        res = run_cli(out)
+        res = run_random(out)
     else:
         args = {"report": [str(tmp_path)], "compare": [str(tmp_path)], "ablate": []}[command]
         res = CliRunner().invoke(main, [command, *args, "--out", str(out)])
     one_line_exit_2(res, "--out", "300 bytes")
     assert list(tmp_path.iterdir()) == []
     deep = tmp_path / "/".join(["b" * 200] * 25)  # components fit, the whole does not
-    one_line_exit_2(run_cli(deep), "--out", "the path is")
+    one_line_exit_2(run_random(deep), "--out", "the path is")
 
 
 def _git(repo: Path, *args: str) -> str:
