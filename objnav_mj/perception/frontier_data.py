@@ -20,8 +20,14 @@ from typing import Any
 import numpy as np
 
 from objnav_mj.bench.episode import EpisodeWorker
+from objnav_mj.episodes.schema import Episode
 from objnav_mj.errors import ObjnavError
-from objnav_mj.perception.scorer_data import HOUSES_DIR, freeze_houses, house_of
+from objnav_mj.perception.episode_recording import (
+    HOUSES_DIR,
+    freeze_houses,
+    house_of,
+    record_episodes,
+)
 
 LABEL_CAP_M = 40.0  # farther (or unreachable) goals all count as this far
 
@@ -103,7 +109,6 @@ def build_frontier_data(
     from objnav_mj.agent.frontier_features import FrontierFeatureSpec
     from objnav_mj.bench.api import data_flags
     from objnav_mj.bench.config import build_run_config
-    from objnav_mj.episodes.schema import load_episodes
 
     if episodes_per_house < 1:
         raise FrontierDataError(f"need --episodes-per-house >= 1, got {episodes_per_house}")
@@ -118,8 +123,7 @@ def build_frontier_data(
         )
     vocabulary = sighting_vocabulary()
     width = FrontierFeatureSpec(vocabulary).size
-    samples_dir = out_dir / "samples"
-    samples_dir.mkdir(parents=True, exist_ok=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "config.json").write_text(
         json.dumps(
             {"seeds": seeds, "vocabulary": vocabulary, "config": cfg.model_dump(mode="json")}
@@ -127,25 +131,18 @@ def build_frontier_data(
         + "\n"
     )
     worker = FrontierDataWorker(cfg, out_dir / "run", vocabulary)
-    written = []
-    try:
-        for episode in load_episodes(ep_path):
-            path = samples_dir / f"{episode.episode_id}.npz"
-            if not path.is_file():
-                record = worker.run(episode)
-                assert worker.recorder is not None
-                arrays = worker.recorder.arrays(width)
-                tmp = path.with_name(path.name + ".part")  # not matched by *.npz
-                with open(tmp, "wb") as fh:
-                    np.savez_compressed(
-                        fh,
-                        house=np.int32(house_of(episode.scene_id)),
-                        success=np.bool_(record["success"]),
-                        spl=np.float32(record["spl"]),
-                        **arrays,
-                    )
-                os.replace(tmp, path)
-            written.append(path)
-    finally:
-        worker.close()
-    return written
+
+    def save(episode: Episode, record: dict, path: Path) -> None:
+        assert worker.recorder is not None
+        tmp = path.with_name(path.name + ".part")  # not matched by *.npz
+        with open(tmp, "wb") as fh:
+            np.savez_compressed(
+                fh,
+                house=np.int32(house_of(episode.scene_id)),
+                success=np.bool_(record["success"]),
+                spl=np.float32(record["spl"]),
+                **worker.recorder.arrays(width),
+            )
+        os.replace(tmp, path)
+
+    return record_episodes(worker, ep_path, out_dir / "samples", ".npz", save)

@@ -20,16 +20,20 @@ from typing import Any
 
 from objnav_mj.bench.episode import EpisodeWorker
 from objnav_mj.bench.oracle_vlm import OracleBackend, build_oracle
+from objnav_mj.episodes.schema import Episode
 from objnav_mj.errors import ObjnavError
+from objnav_mj.perception.episode_recording import (
+    HOUSES_DIR,
+    freeze_houses,
+    house_of,
+    record_episodes,
+)
 from objnav_mj.vlm.base import VLMBackend, VLMReply, VLMRequest
 from objnav_mj.vlm.context_io import context_to_dict
 
-SPLIT = "train"
-HOUSES_DIR = "houses"
-
 
 class ScorerDataError(ObjnavError, ValueError):
-    """Bad scorer-data request (seeds outside train, a bad sampling rate)."""
+    """Bad scorer-data request (a bad sampling rate, an agent that asks no VLM)."""
 
 
 @dataclass
@@ -79,32 +83,6 @@ class RecordingWorker(EpisodeWorker):
         return self.recorder
 
 
-def house_of(scene_id: str) -> int:
-    """The house seed of a scene id `train/house_<seed>.xml`."""
-    return int(Path(scene_id).stem.rsplit("_", 1)[-1])
-
-
-def freeze_houses(root: Path, seeds: str, episodes_per_house: int) -> Path:
-    """The episode file of `train` houses `seeds` (e.g. "100-189") under root, frozen now
-    unless a freeze of the same seeds and episode count is already there."""
-    from objnav_mj.episodes.splits import build_split, get_spec
-
-    spec = get_spec(SPLIT).model_copy(
-        update={"scene_seeds": seeds, "episodes_per_scene": episodes_per_house}
-    )
-    pool = set(get_spec(SPLIT).seeds())
-    bad = [s for s in spec.seeds() if s not in pool]
-    if bad:
-        raise ScorerDataError(f"--houses {seeds}: seeds {bad[:5]} are not train seeds")
-    ep_path = root / "episodes" / f"{SPLIT}.json.gz"
-    stamp = root / "houses.json"
-    want = {"seeds": seeds, "episodes_per_house": episodes_per_house}
-    if not (ep_path.is_file() and stamp.is_file() and json.loads(stamp.read_text()) == want):
-        build_split(SPLIT, root, spec=spec, workers=1)
-        stamp.write_text(json.dumps(want) + "\n")
-    return ep_path
-
-
 def build_scorer_data(
     out_dir: Path,
     seeds: str,
@@ -116,7 +94,6 @@ def build_scorer_data(
     """Run the agent on the houses' episodes and write one samples file per episode."""
     from objnav_mj.bench.api import data_flags
     from objnav_mj.bench.config import build_run_config
-    from objnav_mj.episodes.schema import load_episodes
 
     if every < 1 or episodes_per_house < 1:
         raise ScorerDataError(f"need --every >= 1 and --episodes-per-house >= 1, got {every}")
@@ -129,29 +106,18 @@ def build_scorer_data(
         raise ScorerDataError("the scorer data needs an agent that asks a VLM (agent.variant full)")
     if cfg.privileged:
         raise ScorerDataError("the agent that collects scorer data must not be privileged")
-    samples_dir = out_dir / "samples"
-    samples_dir.mkdir(parents=True, exist_ok=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "config.json").write_text(
         json.dumps({"seeds": seeds, "every": every, "config": cfg.model_dump(mode="json")}) + "\n"
     )
     worker = RecordingWorker(cfg, out_dir / "run", every)
-    written = []
-    try:
-        for episode in load_episodes(ep_path):
-            path = samples_dir / f"{episode.episode_id}.jsonl.gz"
-            if not path.is_file():
-                worker.run(episode)
-                rec = worker.recorder
-                rows = [] if rec is None else rec.samples
-                samples = [
-                    Sample(episode.episode_id, house_of(episode.scene_id), ctx, scores)
-                    for ctx, scores in rows
-                ]
-                write_samples(path, samples)
-            written.append(path)
-    finally:
-        worker.close()
-    return written
+
+    def save(episode: Episode, record: dict, path: Path) -> None:
+        rows = [] if worker.recorder is None else worker.recorder.samples
+        house = house_of(episode.scene_id)
+        write_samples(path, [Sample(episode.episode_id, house, c, s) for c, s in rows])
+
+    return record_episodes(worker, ep_path, out_dir / "samples", ".jsonl.gz", save)
 
 
 def write_samples(path: Path, samples: list[Sample]) -> None:
