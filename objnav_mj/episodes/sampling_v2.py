@@ -338,13 +338,24 @@ def _sample_one(
 
 
 class SamplingConfigV3(SamplingConfigV2):
-    """Sampler 3, the hard tier's: the v2 rules, with the start's visibility rays reaching as
-    far as the camera renders (any distance in a house) at a 2-pixel step. With the v2 check
-    (5 m, 4 pixels) 5.7% of the first `val_hard` episodes showed a goal pixel during a rendered
-    turn at their start, every one farther than 5 m; this check finds all of them."""
+    """Sampler 3, the hard tier's: the v2 rules with two changes.
+
+    - The start's visibility rays reach as far as the camera renders (any distance in a
+      house) at a 2-pixel step. With the v2 check (5 m, 4 pixels) 5.7% of the first
+      `val_hard` episodes showed a goal pixel during a rendered turn at their start, every one
+      farther than 5 m; this check finds all of them.
+    - d0 from 12 m, half of the episodes from 20 m. The hard tier's houses hold several
+      instances of most categories (13% single-instance episodes, v2 `val` 51%) and a goal on
+      almost every storey, so with the v2 strata the nearest-frontier agent solved about as
+      many episodes as on `val` (54% of the first 134); by d0 it solved 56% at 12-15 m, 50% at
+      15-20 m and 21% from 20 m.
+    """
 
     visibility_range_m: float | None = Field(100.0, gt=0.0, le=1000.0)
     visibility_stride_px: int = Field(2, ge=1, le=32)
+    strata_weights: list[float] | None = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0, 1.0, 1.0, 2.0]
+    )
 
 
 def sample_house(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
