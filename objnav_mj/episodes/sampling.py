@@ -93,7 +93,7 @@ register_sampler(
         EPISODE_GENERATOR_VERSIONS[3],
         sampling_v2.sample_house_v3,
         sampling_v2.SamplingConfigV3,
-        sampling_v2.plan_houses,
+        sampling_v2.plan_houses_v3,
     )
 )
 

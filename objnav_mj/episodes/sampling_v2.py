@@ -394,11 +394,29 @@ def plan_houses(
 ) -> list[SceneJob]:
     """The v2 jobs with each house's share of one split-wide category plan (category_plan.py),
     from the instance counts in the houses' metadata, and, when the strata are weighted, of
-    the split's d0 strata quotas; each plan draws from its own stream."""
+    the split's d0 strata quotas; each plan draws from its own stream (v2 defaults when
+    `sampling` is not a v2 config)."""
+    return _plan_houses(jobs, per_scene, seed, sampling, SamplingConfigV2)
+
+
+def plan_houses_v3(
+    jobs: list[SceneJob], per_scene: int, seed: int, sampling: BaseModel | None
+) -> list[SceneJob]:
+    """Sampler 3's split plan: the v2 planner with the v3 defaults (its d0 strata weights)."""
+    return _plan_houses(jobs, per_scene, seed, sampling, SamplingConfigV3)
+
+
+def _plan_houses(
+    jobs: list[SceneJob],
+    per_scene: int,
+    seed: int,
+    sampling: BaseModel | None,
+    defaults: type[SamplingConfigV2],
+) -> list[SceneJob]:
     from objnav_mj.episodes.category_plan import plan_categories
     from objnav_mj.scenes.derive import scene_metadata
 
-    v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
+    v2 = sampling if isinstance(sampling, SamplingConfigV2) else defaults()
     n_cross = int(round(v2.cross_storey_share * per_scene))
     counts, reserved = [], []
     for job in jobs:

@@ -188,3 +188,19 @@ def test_off_plan_fallback_prefers_a_single_instance_category(two_storey_world):
     )
     got = Counter(e.object_category for e in episodes)
     assert got["toilet"] == 1 and got["chair"] == 0
+
+
+def test_each_sampler_plans_its_own_d0_strata(sim_config):
+    """Sampler 3's split plan deals d0 strata from 12 m (half from 20 m) when no sampling
+    config is given, sampler 2's from 6 m: each recipe's planner uses its own defaults."""
+    from objnav_mj.episodes.jobs import SceneJob
+    from objnav_mj.episodes.sampling import sampler_recipe
+
+    def dealt(number: int) -> Counter:
+        jobs = [SceneJob(SCENE, f"h{i}.xml", 5, 0, sim_config, None, number) for i in range(8)]
+        planned = sampler_recipe(number).plan_split(jobs, 5, 0, None)
+        return Counter(k for job in planned for k in job.plan.strata)
+
+    v3, v2 = dealt(3), dealt(2)
+    assert set(v3) == {3, 4, 5} and v3[5] == 20 and v3[3] == v3[4] == 10
+    assert set(v2) == {1, 2, 3, 4, 5}
