@@ -74,7 +74,7 @@ TIERS_FILE = "tiers.md"
 TIERS_INTRO = (
     "# The three tiers (the paper's Table 1 in shape)",
     "",
-    "SR and SPL in %, 95% CIs in brackets (Wilson for SR, bootstrap for SPL); offline `prior`",
+    "SR and SPL in %, 95% CIs in parentheses (Wilson for SR, bootstrap for SPL); offline `prior`",
     "scorer, 2-D GPS unless named, 500 steps; `-`: not run on that tier. The first row is the",
     "paper's Table 1 (its agent in Habitat with LLaVA-1.6 7B on Gibson, HM3D and MP3D), for scale",
     "only: other houses, another simulator, a real VLM. Written by `python",

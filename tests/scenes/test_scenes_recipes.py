@@ -30,7 +30,8 @@ def test_a_recipe_must_match_its_version_string_and_number_once():
 
 
 def test_an_unknown_sampler_names_the_registered_ones():
-    with pytest.raises(ValueError, match=r"episode sampler 5 does not exist \(choose from 1, 2, 3\)"):
+    known = r"\(choose from 1, 2, 3\)"
+    with pytest.raises(ValueError, match=r"episode sampler 5 does not exist " + known):
         sampler_recipe(5)
 
 
