@@ -7,13 +7,8 @@ from pathlib import Path
 
 import click
 
+from objnav_mj.cli_support import fail
 from objnav_mj.errors import ObjnavError
-
-
-def _fail(exc: Exception) -> None:
-    """Bad input: one line on stderr, exit status 2."""
-    click.echo(f"error: {exc}", err=True)
-    raise SystemExit(2)
 
 
 def parse_look(text: str) -> tuple[tuple[str, float], ...]:
@@ -96,7 +91,7 @@ def build_detector_data(
         )
         paths = build_dataset(out_dir, spec, workers=workers)
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
     click.echo(f"{len(paths)} shards, {num_houses * frames_per_house} frames in {out_dir}")
 
 
@@ -200,7 +195,7 @@ def train_detector(
             card = export_onnx(out_dir / BEST, data_dir, export_path)
             click.echo(f"exported {export_path} (threshold {card['threshold']})")
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
 
 
 @click.command("eval-detector")
@@ -242,7 +237,7 @@ def eval_detector(
         cut = {} if min_confidence is None else {"min_confidence": min_confidence}
         result = evaluate(split, tuple(kinds), frames_per_house, seed, model_path, **cut)
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
     if out is not None:
         write_result(result, out)
     click.echo(markdown_table(result))
@@ -282,7 +277,7 @@ def tune_detector(
             raise ValueError("--thresholds in (0, 1) and --min-regions >= 1, comma-separated")
         result = tune_operating_point(model_path, frames_per_house, seed, ts, ms, min_recall)
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
     click.echo("| threshold | min_region_px | mean_mask_iou | min_recall_within_3m |")
     click.echo("|---|---|---|---|")
     for r in result["grid"]:

@@ -6,13 +6,8 @@ from pathlib import Path
 
 import click
 
+from objnav_mj.cli_support import fail
 from objnav_mj.errors import ObjnavError
-
-
-def _fail(exc: Exception) -> None:
-    """Bad input: one line on stderr, exit status 2."""
-    click.echo(f"error: {exc}", err=True)
-    raise SystemExit(2)
 
 
 @click.command("build-scorer-data")
@@ -45,7 +40,7 @@ def build_scorer_data(
     try:
         paths = build(out_dir, houses, episodes_per_house, every, config_file, overrides)
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
     click.echo(f"{len(paths)} episodes of samples in {out_dir / 'samples'}")
 
 
@@ -81,7 +76,7 @@ def train_scorer(
     from objnav_mj.perception.scorer_train import train_scorer as train
 
     if out_path.suffix != ".onnx":
-        _fail(ValueError(f"--out {out_path}: must end in .onnx"))
+        fail(f"--out {out_path}: must end in .onnx")
     cfg = ScorerTrainConfig(
         epochs=epochs,
         lr=lr,
@@ -94,7 +89,7 @@ def train_scorer(
     try:
         card = train(data_dir, out_path, cfg)
     except (ObjnavError, ValueError) as exc:
-        _fail(exc)
+        fail(str(exc))
     h = card["holdout"]
     click.echo(
         f"{out_path}: best epoch {card['best_epoch']}, held-out MSE {h['mse']} "
