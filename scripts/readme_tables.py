@@ -46,7 +46,7 @@ FULL = "full (`prior` scorer + frontier prior)"
 FRONTIER = "frontier (nearest frontier, no VLM)"
 RANDOM = "random (random walk + detector)"
 ROWS = (
-    Row(FULL, "learned", (None, "full", None)),
+    Row(FULL, "learned", (None, "full", "full")),
     Row(FRONTIER, "learned", (None, "frontier", "frontier")),
     Row(RANDOM, "learned", (None, "random", "random")),
     Row("oracle (geodesic shortest path)", "none", (None, "oracle", "oracle")),
