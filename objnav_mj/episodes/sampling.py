@@ -91,9 +91,9 @@ register_sampler(
     SamplerRecipe(
         3,
         EPISODE_GENERATOR_VERSIONS[3],
-        sampling_v2.sample_house_v3,
+        sampling_v2.sample_house,
         sampling_v2.SamplingConfigV3,
-        sampling_v2.plan_houses_v3,
+        sampling_v2.plan_houses,
     )
 )
 
@@ -103,7 +103,7 @@ def generate_episodes_for_dir(
     per_scene: int,
     seed: int,
     config: SimConfig | None = None,
-    sampling: SamplingConfig | None = None,
+    sampling: BaseModel | None = None,
     scenes_root: Path | None = None,
     sampler: int | None = None,
     scene_id_dir: str | None = None,
@@ -115,7 +115,8 @@ def generate_episodes_for_dir(
 
     Each scene draws from `default_rng([seed, stable_hash(scene_id, "little")])`, so adding a scene
     never changes another scene's episodes. `sampler` names a registered recipe (1:
-    `sampling_v1`, 2: `sampling_v2`); None follows the scenes' generator version, and a sampler
+    `sampling_v1`, 2 and 3: `sampling_v2`), and `sampling` its config (None: the recipe's
+    defaults); None follows the scenes' generator version, and a sampler
     that contradicts it is refused (sampler_choice.py); `workers` > 1 samples houses in parallel
     processes (same bytes).
     """
@@ -126,6 +127,8 @@ def generate_episodes_for_dir(
     _check_unique_stems(xmls, scenes_dir)
     sampler = choose_sampler([scene_sampling(x) for x in xmls], sampler)
     recipe = sampler_recipe(sampler)
+    if sampling is None:
+        sampling = recipe.config()  # the version's rules, for its planner and its houses alike
     jobs = []
     for xml in xmls:
         if scene_id_dir is not None:

@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from objnav_mj.episodes.checks import goal_visible_from_start, start_room_has_goal
+from objnav_mj.episodes.checks import PIXEL_STRIDE, goal_visible_from_start, start_room_has_goal
 from objnav_mj.episodes.goals import scene_goals
 from objnav_mj.episodes.jobs import HousePlan, SceneJob
 from objnav_mj.episodes.schema import Episode, Goal, yaw_to_quaternion
@@ -94,8 +94,8 @@ class SamplingConfigV2(BaseModel):
     """How far the start's visibility rays reach; None: the sensor's depth range (`max_depth`,
     5 m), which is what the v2 splits were sampled with. The camera renders farther than its
     depth range, so a goal 8 m away down a corridor shows in the RGB and semantic images."""
-    visibility_stride_px: int = Field(4, ge=1, le=32)
-    """Angular step of the visibility rays in pixels (4: the v2 splits)."""
+    visibility_stride_px: int = Field(PIXEL_STRIDE, ge=1, le=32)
+    """Angular step of the visibility rays in pixels (`checks.PIXEL_STRIDE`: the v2 splits)."""
 
     @model_validator(mode="after")
     def _weights_match_strata(self) -> SamplingConfigV2:
@@ -359,23 +359,9 @@ class SamplingConfigV3(SamplingConfigV2):
 
 
 def sample_house(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
-    """The v2 sampler on one house's job: its share of the split's plan when planned (v2
-    defaults when `job.sampling` is not a v2 config)."""
-    return _sample_planned_house(world, job, rng, SamplingConfigV2)
-
-
-def sample_house_v3(world: World, job: SceneJob, rng: np.random.Generator) -> list[Episode]:
-    """Sampler 3 on one house's job (v3 defaults when `job.sampling` is not a v2 config)."""
-    return _sample_planned_house(world, job, rng, SamplingConfigV3)
-
-
-def _sample_planned_house(
-    world: World,
-    job: SceneJob,
-    rng: np.random.Generator,
-    defaults: type[SamplingConfigV2],
-) -> list[Episode]:
-    v2 = job.sampling if isinstance(job.sampling, SamplingConfigV2) else defaults()
+    """The v2 sampler (and sampler 3, with its config) on one house's job: its share of the
+    split's plan when planned (v2 defaults when `job.sampling` is not a v2 config)."""
+    v2 = job.sampling if isinstance(job.sampling, SamplingConfigV2) else SamplingConfigV2()
     plan = job.plan
     return sample_scene_episodes_v2(
         world,
@@ -396,27 +382,10 @@ def plan_houses(
     from the instance counts in the houses' metadata, and, when the strata are weighted, of
     the split's d0 strata quotas; each plan draws from its own stream (v2 defaults when
     `sampling` is not a v2 config)."""
-    return _plan_houses(jobs, per_scene, seed, sampling, SamplingConfigV2)
-
-
-def plan_houses_v3(
-    jobs: list[SceneJob], per_scene: int, seed: int, sampling: BaseModel | None
-) -> list[SceneJob]:
-    """Sampler 3's split plan: the v2 planner with the v3 defaults (its d0 strata weights)."""
-    return _plan_houses(jobs, per_scene, seed, sampling, SamplingConfigV3)
-
-
-def _plan_houses(
-    jobs: list[SceneJob],
-    per_scene: int,
-    seed: int,
-    sampling: BaseModel | None,
-    defaults: type[SamplingConfigV2],
-) -> list[SceneJob]:
     from objnav_mj.episodes.category_plan import plan_categories
     from objnav_mj.scenes.derive import scene_metadata
 
-    v2 = sampling if isinstance(sampling, SamplingConfigV2) else defaults()
+    v2 = sampling if isinstance(sampling, SamplingConfigV2) else SamplingConfigV2()
     n_cross = int(round(v2.cross_storey_share * per_scene))
     counts, reserved = [], []
     for job in jobs:

@@ -190,15 +190,22 @@ def test_off_plan_fallback_prefers_a_single_instance_category(two_storey_world):
     assert got["toilet"] == 1 and got["chair"] == 0
 
 
-def test_each_sampler_plans_its_own_d0_strata(sim_config):
+def test_each_sampler_plans_its_own_d0_strata(tmp_path, monkeypatch):
     """Sampler 3's split plan deals d0 strata from 12 m (half from 20 m) when no sampling
-    config is given, sampler 2's from 6 m: each recipe's planner uses its own defaults."""
-    from objnav_mj.episodes.jobs import SceneJob
-    from objnav_mj.episodes.sampling import sampler_recipe
+    config is given, sampler 2's from 6 m: each recipe's defaults reach its planner."""
+    import shutil
+
+    from objnav_mj.episodes import sampling
+
+    for i in range(8):
+        shutil.copy(SCENE, tmp_path / f"h{i}.xml")
+        shutil.copy(SCENE.with_suffix(".json"), tmp_path / f"h{i}.json")
+    planned = []
+    monkeypatch.setattr(sampling, "_scene_episodes", lambda job: planned.append(job) or [])
 
     def dealt(number: int) -> Counter:
-        jobs = [SceneJob(SCENE, f"h{i}.xml", 5, 0, sim_config, None, number) for i in range(8)]
-        planned = sampler_recipe(number).plan_split(jobs, 5, 0, None)
+        planned.clear()
+        sampling.generate_episodes_for_dir(tmp_path, 5, 0, sampler=number)
         return Counter(k for job in planned for k in job.plan.strata)
 
     v3, v2 = dealt(3), dealt(2)
