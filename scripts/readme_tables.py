@@ -40,8 +40,8 @@ class Row:
 
 TIERS = (("val_v1", "easy"), ("val", "HM3D-like"), ("val_hard", "MP3D-like"))
 """The tiers' splits, in column order, and what each stands for."""
-PAPER_ROW = ("Gibson", "80.2", "53.0", "HM3D", "54.3", "31.1", "MP3D", "36.0", "17.7")
-"""The paper's Table 1 (its agent in Habitat, LLaVA-1.6 7B): dataset, SR, SPL per tier."""
+PAPER_ROW = (("Gibson", "80.2", "53.0"), ("HM3D", "54.3", "31.1"), ("MP3D", "36.0", "17.7"))
+"""The paper's Table 1 (its agent in Habitat, LLaVA-1.6 7B): (dataset, SR, SPL) per tier."""
 FULL = "full (`prior` scorer + frontier prior)"
 FRONTIER = "frontier (nearest frontier, no VLM)"
 RANDOM = "random (random walk + detector)"
@@ -123,12 +123,12 @@ def _cell(results: Path, split: str, run: str | None, detector: str) -> str:
 def table(results: Path) -> str:
     """The Markdown table: the paper's row, then every row of ROWS with a cell pair per tier."""
     columns = " | ".join(f"`{split}` ({what}) SR | SPL" for split, what in TIERS)
-    p = PAPER_ROW
     lines = [
         f"| agent | detector | {columns} |",
         "| --- | --- |" + " --- | --- |" * len(TIERS),
-        f"| paper's agent ({p[0]} / {p[3]} / {p[6]}) | LLaVA-1.6 7B "
-        f"| {p[1]} | {p[2]} | {p[4]} | {p[5]} | {p[7]} | {p[8]} |",
+        f"| paper's agent ({' / '.join(d for d, _, _ in PAPER_ROW)}) | LLaVA-1.6 7B | "
+        + " | ".join(f"{sr} | {spl}" for _, sr, spl in PAPER_ROW)
+        + " |",
     ]
     for row in ROWS:
         cells = " | ".join(

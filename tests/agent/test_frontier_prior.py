@@ -19,9 +19,9 @@ from objnav_mj.agent.frontier_prior import (
     FrontierPrior,
     FrontierPriorCard,
     FrontierPriorError,
-    card_path_for,
     load_frontier_prior,
 )
+from objnav_mj.agent.learned_detector import card_path_for
 from objnav_mj.agent.sightings import CELL_M, Sightings
 from objnav_mj.types import Detection
 

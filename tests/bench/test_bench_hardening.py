@@ -479,7 +479,8 @@ def test_a_retrained_frontier_prior_does_not_resume_an_older_run(tmp_path, mini_
     other weights, or the prior switched off, -> refused; frontier runs carry no digest."""
     import shutil
 
-    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL, card_path_for
+    from objnav_mj.agent.frontier_prior import DEFAULT_MODEL
+    from objnav_mj.agent.learned_detector import card_path_for
 
     model = tmp_path / "m" / "frontier_prior.onnx"
     model.parent.mkdir()
