@@ -67,6 +67,7 @@ def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
     if not isinstance(raw, dict):
         raise SceneFileError(f"{path}: expected a mapping of room type -> priors")
     base: dict[str, RoomPrior] = {}
+    scale = _prob_scale(path, raw.pop("scale_prob", None))
     if "extends" in raw:  # a base file's lists, this file's entries appended to them
         parent = raw.pop("extends")
         if not isinstance(parent, str) or "/" in parent or parent.startswith("."):
@@ -81,6 +82,15 @@ def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
             raise SceneFileError(format_validation_error(exc, where, "field")) from exc
         if room_type in base:
             prior = RoomPrior(objects=[*base[str(room_type)].objects, *prior.objects])
+        if scale:
+            prior = RoomPrior(
+                objects=[
+                    e.model_copy(update={"prob": e.prob * scale[e.category]})
+                    if e.category in scale
+                    else e
+                    for e in prior.objects
+                ]
+            )
         names = set()
         for e in prior.objects:
             if e.anchor is not None and e.anchor not in names:
@@ -91,6 +101,26 @@ def load_priors(path: Path = PRIORS_PATH) -> dict[str, RoomPrior]:
             if e.name:
                 names.add(e.name)
         out[str(room_type)] = prior
+    return out
+
+
+def _prob_scale(path: Path, raw: object) -> dict[str, float]:
+    """`scale_prob: {category: factor}`: every entry of that category (the base file's
+    included) has its probability multiplied by the factor, so a category gets rarer in every
+    room type alike and where it stands (which room types, which anchors) stays the same."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise SceneFileError(f"{path}: scale_prob must map category -> factor in [0, 1]")
+    out: dict[str, float] = {}
+    for cat, factor in raw.items():
+        if cat not in BUILDERS:
+            raise SceneFileError(f"{path}: scale_prob: unknown category {short_repr(cat)}")
+        if isinstance(factor, bool) or not isinstance(factor, int | float):
+            raise SceneFileError(f"{path}: scale_prob: {cat}: {short_repr(factor)} is not a number")
+        if not 0.0 <= factor <= 1.0:
+            raise SceneFileError(f"{path}: scale_prob: {cat}: {factor} is not in [0, 1]")
+        out[str(cat)] = float(factor)
     return out
 
 

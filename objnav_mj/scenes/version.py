@@ -5,6 +5,6 @@ Version 1 (one storey, 4-10 rooms) keeps writing the bytes of the frozen v1 spli
 version 3 (the hard tier: layout families, one to three storeys) by `generator_version=3`.
 """
 
-GENERATOR_VERSIONS: dict[int, str] = {1: "1.1.0", 2: "2.1.0", 3: "3.0.0"}
+GENERATOR_VERSIONS: dict[int, str] = {1: "1.1.0", 2: "2.1.0", 3: "3.1.0"}
 GENERATOR_VERSION = GENERATOR_VERSIONS[1]
 """The v1 generator's version string (what v1 splits and callers without a version get)."""

@@ -19,6 +19,7 @@ from objnav_mj.episodes.splits import (
     verify_split_files,
 )
 from objnav_mj.paths import data_root
+from objnav_mj.scenes.version import GENERATOR_VERSIONS
 
 
 def test_specs_have_disjoint_seeds_and_expected_sizes():
@@ -28,6 +29,8 @@ def test_specs_have_disjoint_seeds_and_expected_sizes():
     assert sum(len(s) for s in seeds) == len(set().union(*seeds))
     assert len(specs["mini_v1"].seeds()) == 2 and len(specs["val_v1"].seeds()) == 10
     assert len(specs["test_v1"].seeds()) == 30 and not specs["train"].frozen
+    hard = specs["train_hard"]  # tuning houses of the hard tier, made like val_hard's
+    assert not hard.frozen and (hard.scene_generator, hard.episode_sampler) == (3, 3)
     # v1 splits keep the v1 generators; v2 sizes are the issue's minimums
     assert all(specs[f"{n}_v1"].scene_generator == 1 for n in ("mini", "val", "test"))
     assert all(specs[f"{n}_v1"].episode_sampler == 1 for n in ("mini", "val", "test"))
@@ -78,7 +81,7 @@ def test_hard_tier_houses_regenerate_from_their_seeds(split, seed, tmp_path):
     """A hard-tier house made today has the sha256 its committed manifest froze (one house
     each: `verify-split` checks them all)."""
     manifest = json.loads((data_root() / "episodes" / f"{split}.manifest.json").read_text())
-    assert manifest["scene_generator_version"] == "3.0.0"
+    assert manifest["scene_generator_version"] == GENERATOR_VERSIONS[3]
     assert manifest["episode_generator_version"] == "3.0.0"
     assert (
         manifest["num_scenes"] == len(manifest["scene_seeds"]) and seed in manifest["scene_seeds"]

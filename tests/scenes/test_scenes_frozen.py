@@ -33,11 +33,11 @@ FROZEN = {
         "house_3.xml": "13f6f6467d1b6957d68f037ca1320bc3385b45154754ef2f4f68495fe9897d4b",
         "house_3.json": "03adb32521232011475aa026cc6a0fe31d113047c7482d18bddef2a0993816a1",
     },
-    "3.0.0": {
-        "house_0.xml": "f5cdd4ba7530f8fe541bc7d8213fe9c778b5055e58bc50552b23b6d35b26c6ad",
-        "house_0.json": "35678a3a8be4acc4a9e1a3cbda13e60583e7a0628a1860e8a04861a4dab33d30",
-        "house_3.xml": "ff64c0ef84109b2f20e86a9697faa3e8e23983300c33cf9a0d1f07e869ef55a1",
-        "house_3.json": "3ed44f9e5ac0e37366fce5101ab50d4200a3a8fa95c76841118e65289cd67dd3",
+    "3.1.0": {
+        "house_0.xml": "fa76e1a7fa9a0a149b4a9ec1ae523a264316023817a15ec8550e931bf98d375b",
+        "house_0.json": "666c6ec63ee106d4a61f0b46a50738a79a55218056f6428abeefb65ab9cf00c9",
+        "house_3.xml": "9105be850b241c40977246436cfa4fc02de2085d5024d7f4e12fda7418ddd947",
+        "house_3.json": "ac49b443623336f5009904a7d1076c9c4219ddbd83d50165e90ae95df18ddb0b",
     },
 }
 

@@ -32,6 +32,7 @@ from objnav_mj.scenes.plan_v3 import (
 )
 from objnav_mj.scenes.priors import PRIORS_V2_PATH, PRIORS_V3_PATH, load_priors
 from objnav_mj.scenes.validate import validate_scene
+from objnav_mj.scenes.version import GENERATOR_VERSIONS
 
 SEEDS = range(4100, 4114)  # two of every family
 
@@ -114,7 +115,7 @@ def test_a_house_is_deterministic_compiles_fast_and_validates(tmp_path: Path):
     report = validate_scene(xml)
     assert report.ok, report.problems
     meta = load_metadata(xml.with_suffix(".json"))
-    assert meta.generator_version == "3.0.0" and meta.layout is not None
+    assert meta.generator_version == GENERATOR_VERSIONS[3] and meta.layout is not None
     assert meta.layout.family == "courtyard"
     again, again_meta = generate_house(seed, 3)
     assert again == xml.read_text() and again_meta == meta
@@ -183,13 +184,26 @@ def test_layout_figures_of_a_hand_made_house():
 def test_v3_priors_extend_v2s_lists(tmp_path: Path):
     v2, v3 = load_priors(PRIORS_V2_PATH), load_priors(PRIORS_V3_PATH)
     assert set(v3) == set(v2)
+    rarer = {"plant", "chair", "tv_monitor"}  # v3's scale_prob: rarer goals, same rooms
     for room, prior in v2.items():
-        assert v3[room].objects[: len(prior.objects)] == prior.objects
+        head = v3[room].objects[: len(prior.objects)]
+        for a, b in zip(head, prior.objects, strict=True):
+            assert a.model_copy(update={"prob": b.prob}) == b
+            assert a.prob < b.prob if a.category in rarer else a.prob == b.prob
         assert len(v3[room].objects) > len(prior.objects)
     bad = tmp_path / "p.yaml"
     bad.write_text("extends: ../priors_v2.yaml\n")
     with pytest.raises(SceneFileError, match="is not a file name"):
         load_priors(bad)
+    for scale, match in (
+        ("{nope: 0.5}", "unknown category 'nope'"),
+        ("{plant: 1.5}", "plant: 1.5 is not in"),
+        ("{plant: yes}", "plant: True is not a number"),
+        ("[plant]", "must map category"),
+    ):
+        bad.write_text(f"scale_prob: {scale}\noffice:\n  objects: []\n")
+        with pytest.raises(SceneFileError, match=match):
+            load_priors(bad)
     dangling = tmp_path / "q.yaml"
     (tmp_path / "base.yaml").write_text("office:\n  objects: []\n")
     entry = "{category: books, place: ontop, anchor: desk}"

@@ -55,6 +55,13 @@ splits:
     scene_generator: 2
     episode_sampler: 2
     frozen: false
+  train_hard:
+    scene_seeds: "6000-6999"  # the hard tier's houses for tuning (never val_hard / test_hard)
+    episodes_per_scene: 5
+    episode_seed: 6000
+    scene_generator: 3
+    episode_sampler: 3
+    frozen: false
   val_hard:
     scene_seeds: "4100-4159"  # generator 3: the hard tier (layout families, 1-3 storeys)
     episodes_per_scene: 5

@@ -2,6 +2,11 @@
 # entries appended per room type, so what rooms hold follows the same priors, with more clutter
 # (small things on furniture) and look-alikes of the goal categories (armchair, stool, bench).
 extends: priors_v2.yaml
+# Goal categories are rarer than in v2 in every room type alike (generator 3.1.0): with v2's
+# rates a hard-tier house held plants in 13 rooms, chairs in 9 and TVs or monitors in 5 on
+# average, most of them on every storey, and nearest-frontier exploration found one as often as
+# on v2 `val`. Beds, toilets and sofas define their rooms and keep their rates.
+scale_prob: {plant: 0.15, chair: 0.3, tv_monitor: 0.3}
 living_room:
   objects:
     - {category: books, prob: 0.6, count: [1, 1], place: ontop, anchor: shelf}
