@@ -1,5 +1,6 @@
-"""SR and SPL of runs split by where the goal is (`--by storey`: one-storey houses, same
-storey, other storey) or by how far it is (`--by d0`: the split-stats d0 bins).
+"""SR and SPL of runs split by where the goal is (`--by storey`: one-storey houses; in houses
+of two or three storeys, the goal on the start storey or on another) or by how far it is
+(`--by d0`: the split-stats d0 bins).
 
 The episode records do not carry the episode's facts, so this joins each run's records with
 the episode file's `info` (`cross_storey`, `geodesic_distance`) and the house's storey count
@@ -24,11 +25,11 @@ from objnav_mj.episodes.splits import resolve_scene_path
 from objnav_mj.episodes.stats import d0_stratum_label, d0_stratum_labels
 from objnav_mj.scenes.derive import scene_metadata
 
-GROUPS = ("one-storey house", "two-storey, same storey", "two-storey, other storey")
+GROUPS = ("one-storey house", "multi-storey, same storey", "multi-storey, other storey")
 
 
-def _group(info: dict[str, float], two_storey: bool) -> str:
-    if not two_storey:
+def _group(info: dict[str, float], multi_storey: bool) -> str:
+    if not multi_storey:
         return GROUPS[0]
     return GROUPS[2] if info.get("cross_storey", 0.0) else GROUPS[1]
 

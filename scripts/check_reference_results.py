@@ -68,6 +68,30 @@ def check_reports(results: Path, tmp: Path) -> list[str]:
         out = tmp / target.relative_to(results) / "compare"
         _invoke(["compare", *map(str, runs), "--out", str(out), "--title", title])
         problems += _same_files(target, out, _compare_files(target))
+    return problems + check_breakdowns(results)
+
+
+BREAKDOWNS = {"storeys.md": "storey", "d0.md": "d0"}
+"""Committed `scripts/breakdown.py` tables, by file name: what they are grouped by."""
+
+
+def check_breakdowns(results: Path) -> list[str]:
+    """Regenerate every committed breakdown table (storeys.md, d0.md) from the runs its first
+    column names, with its split's episode file; list the tables that differ."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    from breakdown import breakdown
+
+    problems = []
+    for name, by in BREAKDOWNS.items():
+        for table in sorted(results.rglob(name)):
+            split = table.relative_to(results).parts[0]
+            lines = table.read_text().splitlines()[2:]
+            labels = list(dict.fromkeys(line.split("|")[1].strip() for line in lines))
+            runs = [_run_dir(table.parent, label, results) for label in labels]
+            episodes = ROOT / "episodes" / f"{split}.json.gz"
+            got = breakdown(runs, episodes, ROOT / "scenes", by).to_markdown(index=False) + "\n"
+            if got != table.read_text():
+                problems.append(f"{table}: differs from `scripts/breakdown.py --by {by}`")
     return problems
 
 

@@ -78,3 +78,29 @@ def test_first_episodes_of_one_run_are_reproduced(tmp_path):
         ROOT / "results", tmp_path, workers=1, agents=["frontier"], max_episodes=1
     )
     assert problems == []
+
+
+def test_a_stale_breakdown_table_is_caught(tmp_path):
+    """A committed storeys.md / d0.md must be what scripts/breakdown.py writes from its runs."""
+    results = tmp_path / "results"
+    shutil.copytree(ROOT / "results" / "mini_v1", results / "mini_v1")
+    script = _script()
+    runs = [results / "mini_v1" / "full", results / "mini_v1" / "frontier"]
+    episodes = ROOT / "episodes" / "mini_v1.json.gz"
+    table = results / "mini_v1" / "d0.md"
+    written = script_breakdown(runs, episodes)
+    table.write_text(written)
+    assert script.check_breakdowns(results) == []
+    first = written.splitlines()[2].split("|")[4]  # the first row's SR
+    table.write_text(written.replace(first, " 12.3 ", 1))
+    assert script.check_breakdowns(results) == [
+        f"{table}: differs from `scripts/breakdown.py --by d0`"
+    ]
+
+
+def script_breakdown(runs: list[Path], episodes: Path) -> str:
+    """scripts/breakdown.py's d0 table of `runs`, as its --out writes it."""
+    spec = importlib.util.spec_from_file_location("breakdown", ROOT / "scripts" / "breakdown.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.breakdown(runs, episodes, ROOT / "scenes", "d0").to_markdown(index=False) + "\n"

@@ -38,10 +38,10 @@ def test_groups_follow_the_episode_info_and_house_storeys(tmp_path):
     table = _module().breakdown([run], root / "episodes" / "mini.json.gz", root / "scenes")
     rows = {r["goal"]: r for r in table.to_dict("records")}
     n_cross = sum(bool(e.info["cross_storey"]) for e in episodes)
-    assert rows["two-storey, other storey"]["N"] == n_cross
-    assert rows["two-storey, other storey"]["SR (%)"] == "0.0"
-    assert rows["two-storey, same storey"]["SR (%)"] == "100.0"
-    assert rows["two-storey, same storey"]["SPL (%)"] == "50.0"
+    assert rows["multi-storey, other storey"]["N"] == n_cross
+    assert rows["multi-storey, other storey"]["SR (%)"] == "0.0"
+    assert rows["multi-storey, same storey"]["SR (%)"] == "100.0"
+    assert rows["multi-storey, same storey"]["SPL (%)"] == "50.0"
     assert rows["one-storey house"]["N"] == sum(e.scene_id not in two for e in episodes)
 
 
