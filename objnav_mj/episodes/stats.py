@@ -5,7 +5,7 @@ storeys and object instances per house. Episodes: the d0 distribution (geodesic 
 nearest goal view point), the share of starts under 3 m, with a goal instance visible over a
 full turn (checks.py's rays), with a goal instance in the start room, single-instance
 episodes, geodesic / euclidean >= 1.2, the cross-storey share (every goal on another storey)
-in two-storey houses, and the category counts. Layout (scenes/layout_stats.py): plan families,
+in multi-storey houses, and the category counts. Layout (scenes/layout_stats.py): plan families,
 rooms reached only through another room, houses with a loop in the room graph, storeys,
 outline shapes and the rooms between the entrance and the farthest room.
 """
@@ -166,14 +166,14 @@ def format_statistics(name: str, stats: dict[str, Any]) -> str:
         f"  navigable area (m^2)     {dist('area_m2')}",
         f"  rooms per house          {dist('rooms')}",
         f"  objects per house        {dist('objects')}",
-        f"  two-storey houses        {stats['two_storey_houses']} of {stats['houses']}",
+        f"  multi-storey houses      {stats['two_storey_houses']} of {stats['houses']}",
         f"  d0 (m)                   {dist('d0')}",
         f"  d0 under 3 m             {pct('share_d0_under_3m')}",
         f"  goal visible from start  {pct('share_goal_visible_from_start')}",
         f"  goal in the start room   {pct('share_goal_in_start_room')}",
         f"  single-instance          {pct('share_single_instance')}",
         f"  geodesic/euclidean>=1.2  {pct('share_ratio_ge_1_2')}",
-        f"  cross-storey (two-storey houses, {stats['two_storey_episodes']} episodes) "
+        f"  cross-storey (multi-storey houses, {stats['two_storey_episodes']} episodes) "
         f"{pct('share_cross_storey_in_two_storey_houses')}",
         "  categories               "
         + ", ".join(
