@@ -277,8 +277,8 @@ sensors:
   - 1
 data:
   episodes_file: episodes/val_hard.json.gz
-  episodes_sha256: 4979555babcf617a2866a0dc3629405dc753812bcf640a657192270f9875b6d9
-  scenes_sha256: b4b88a9c4042991d5f9ead023d11c35d994fff74cae95aa3c9fb480f25e9ac99
+  episodes_sha256: abe860bedb963f867bdf35ced56926cbdd4c3728cf47d10347e4a608e0e7b346
+  scenes_sha256: be251db8679fbb6022ec5e4589105c43c293a3a3eb1281d423cc28aea45d2af0
   detector_sha256: 8c5ad5e51be8258e2d2c3f4915afa5850cb2ff5b3094f7660308d8f90de77915
   frontier_prior_sha256: 5d6530a29892a98e5208c32acc13b4b0a30e01ed81525c65fb7328f2beac31dd
 software:
@@ -289,6 +289,6 @@ software:
   scipy: 1.17.1
   pydantic: 2.14.4
   opencv-python-headless: 5.1.0.95
-  git_commit: b6fa193eeca59280501b7d8d473ca4cb2cc39209
-  scene_generator: 3.0.0
-created_utc: '2026-12-24T12:08:48Z'
+  git_commit: 1db0efe88da78f0e2ccacdb49e0143edfa5fe829
+  scene_generator: 3.1.0
+created_utc: '2026-12-24T14:46:13Z'
