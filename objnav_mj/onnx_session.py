@@ -10,7 +10,13 @@ prior use it.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
+
+
+def card_path_for(model_path: Path) -> Path:
+    """A model's card sits next to it: detector.onnx -> detector.json (every exported model)."""
+    return Path(model_path).with_suffix(".json")
 
 
 def pinned_session_options(num_threads: int = 1) -> Any:  # noqa: ANN401 - ort.SessionOptions

@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from objnav_mj.agent.frontier_features import FrontierFeatureSpec
-from objnav_mj.agent.learned_detector import card_path_for
 from objnav_mj.errors import ObjnavError
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.safe_io import parse_json, read_regular
 
 DEFAULT_MODEL = Path(__file__).parent / "data" / "frontier_prior.onnx"

@@ -30,7 +30,7 @@ import cv2
 import numpy as np
 
 from objnav_mj.errors import ObjnavError, short_repr
-from objnav_mj.onnx_session import pinned_session_options
+from objnav_mj.onnx_session import card_path_for, pinned_session_options
 from objnav_mj.types import Detection, Observation
 
 DEPTH_SCALE_M = 5.0  # depth channel = metres / DEPTH_SCALE_M (the sensor's max depth)
@@ -133,11 +133,6 @@ class ModelCard:
         if len(card.labels) < 2 or card.input_width < 8 or card.input_height < 8:
             raise LearnedDetectorError(f"{path}: model card has too few labels or a tiny input")
         return card
-
-
-def card_path_for(model_path: Path) -> Path:
-    """The card sits next to the model: detector.onnx -> detector.json."""
-    return Path(model_path).with_suffix(".json")
 
 
 def packaged_model_path() -> Path:

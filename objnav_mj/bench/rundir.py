@@ -197,7 +197,7 @@ def detector_sha256(config: RunConfig) -> str | None:
 
 def _model_digest(model: Path) -> str:
     """Digest of an ONNX model file and its card (the .json beside it), whichever exist."""
-    from objnav_mj.agent.learned_detector import card_path_for
+    from objnav_mj.onnx_session import card_path_for
 
     h = hashlib.sha256()
     for path in (model, card_path_for(model)):

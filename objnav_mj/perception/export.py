@@ -11,7 +11,8 @@ from pathlib import Path
 
 import torch
 
-from objnav_mj.agent.learned_detector import DEPTH_SCALE_M, RGB_MEAN, RGB_STD, card_path_for
+from objnav_mj.agent.learned_detector import DEPTH_SCALE_M, RGB_MEAN, RGB_STD
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.perception.dataset import load_frames, load_spec
 from objnav_mj.perception.model import make_model, num_params
 from objnav_mj.perception.train import (

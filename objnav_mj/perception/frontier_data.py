@@ -38,7 +38,8 @@ class FrontierDataError(ObjnavError, ValueError):
 
 def sighting_vocabulary() -> tuple[str, ...]:
     """The categories the default (learned) detector reports: what the prior can have seen."""
-    from objnav_mj.agent.learned_detector import ModelCard, card_path_for, model_file
+    from objnav_mj.agent.learned_detector import ModelCard, model_file
+    from objnav_mj.onnx_session import card_path_for
 
     labels = ModelCard.load(card_path_for(model_file(None))).labels
     return tuple(c for c in labels if c != "background")

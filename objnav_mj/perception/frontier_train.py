@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from objnav_mj.agent.frontier_features import FrontierFeatureSpec
-from objnav_mj.agent.learned_detector import card_path_for
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.perception.frontier_data import FrontierDataError
 from objnav_mj.perception.scorer_train import export_mlp
 from objnav_mj.safe_io import parse_json, read_regular

@@ -89,7 +89,7 @@ def load_onnx_weights(model: nn.Module, path: Path) -> None:
 
 def onnx_training_facts(path: Path) -> dict[str, float]:
     """The training behind an exported model, from its card beside it (zeros without one)."""
-    from objnav_mj.agent.learned_detector import card_path_for
+    from objnav_mj.onnx_session import card_path_for
 
     card_path = card_path_for(Path(path))
     if not card_path.is_file():

@@ -24,9 +24,10 @@ import numpy as np
 import torch
 
 from objnav_mj.constants import SCORE_KEYS
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.perception.export import OPSET
 from objnav_mj.perception.scorer_data import Sample, ScorerDataError, load_samples
-from objnav_mj.vlm.backends.learned import INPUT_NAME, OUTPUT_NAME, card_path_for
+from objnav_mj.vlm.backends.learned import INPUT_NAME, OUTPUT_NAME
 from objnav_mj.vlm.context_io import context_from_dict
 from objnav_mj.vlm.scorer_features import (
     FeatureSpec,

@@ -22,7 +22,7 @@ import numpy as np
 
 from objnav_mj.constants import SCORE_KEYS
 from objnav_mj.errors import short_repr
-from objnav_mj.onnx_session import pinned_session_options
+from objnav_mj.onnx_session import card_path_for, pinned_session_options
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, VLMError, VLMReply, VLMRequest
 from objnav_mj.vlm.scorer_features import FeatureSpec, context_features
@@ -56,11 +56,6 @@ class ScorerCard:
             )
         except (OSError, ValueError, KeyError, TypeError) as exc:
             raise VLMError(f"{path}: bad scorer card ({short_repr(exc)})") from exc
-
-
-def card_path_for(model_path: Path) -> Path:
-    """scorer.onnx -> scorer.json beside it."""
-    return Path(model_path).with_suffix(".json")
 
 
 def packaged_scorer_path() -> Path:
