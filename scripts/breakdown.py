@@ -80,6 +80,13 @@ def breakdown(
     return pd.DataFrame(rows)
 
 
+def breakdown_table(
+    run_dirs: list[Path], episodes_path: Path, scenes_root: Path, by: str = "storey"
+) -> str:
+    """The breakdown as the Markdown file `--out` writes (and results/ commits)."""
+    return breakdown(run_dirs, episodes_path, scenes_root, by).to_markdown(index=False) + "\n"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", type=Path, help="run directories (episodes.jsonl)")
@@ -88,10 +95,10 @@ def main() -> None:
     parser.add_argument("--by", choices=["storey", "d0"], default="storey")
     parser.add_argument("--out", type=Path, default=None, help="also write the table here")
     args = parser.parse_args()
-    table = breakdown(args.runs, args.episodes, args.scenes_root, args.by).to_markdown(index=False)
-    print(table)
+    table = breakdown_table(args.runs, args.episodes, args.scenes_root, args.by)
+    print(table, end="")
     if args.out is not None:
-        args.out.write_text(table + "\n")
+        args.out.write_text(table)
 
 
 if __name__ == "__main__":

@@ -78,8 +78,9 @@ BREAKDOWNS = {"storeys.md": "storey", "d0.md": "d0"}
 def check_breakdowns(results: Path) -> list[str]:
     """Regenerate every committed breakdown table (storeys.md, d0.md) from the runs its first
     column names, with its split's episode file; list the tables that differ."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    from breakdown import breakdown
+    if str(ROOT / "scripts") not in sys.path:
+        sys.path.insert(0, str(ROOT / "scripts"))
+    from breakdown import breakdown_table
 
     problems = []
     for name, by in BREAKDOWNS.items():
@@ -89,8 +90,7 @@ def check_breakdowns(results: Path) -> list[str]:
             labels = list(dict.fromkeys(line.split("|")[1].strip() for line in lines))
             runs = [_run_dir(table.parent, label, results) for label in labels]
             episodes = ROOT / "episodes" / f"{split}.json.gz"
-            got = breakdown(runs, episodes, ROOT / "scenes", by).to_markdown(index=False) + "\n"
-            if got != table.read_text():
+            if breakdown_table(runs, episodes, ROOT / "scenes", by) != table.read_text():
                 problems.append(f"{table}: differs from `scripts/breakdown.py --by {by}`")
     return problems
 

@@ -21,8 +21,8 @@ from objnav_mj.agent.frontier_prior import (
     FrontierPriorError,
     load_frontier_prior,
 )
-from objnav_mj.agent.learned_detector import card_path_for
 from objnav_mj.agent.sightings import CELL_M, Sightings
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.types import Detection
 
 ORIGIN = np.zeros(2)

@@ -444,7 +444,8 @@ def test_a_retrained_detector_does_not_resume_an_older_run(tmp_path, mini_split)
     other model file -> refused, naming config.yaml; gt_noisy runs carry no digest."""
     import shutil
 
-    from objnav_mj.agent.learned_detector import card_path_for, packaged_model_path
+    from objnav_mj.agent.learned_detector import packaged_model_path
+    from objnav_mj.onnx_session import card_path_for
 
     model = tmp_path / "m" / "detector.onnx"
     model.parent.mkdir()
@@ -480,7 +481,7 @@ def test_a_retrained_frontier_prior_does_not_resume_an_older_run(tmp_path, mini_
     import shutil
 
     from objnav_mj.agent.frontier_prior import DEFAULT_MODEL
-    from objnav_mj.agent.learned_detector import card_path_for
+    from objnav_mj.onnx_session import card_path_for
 
     model = tmp_path / "m" / "frontier_prior.onnx"
     model.parent.mkdir()

@@ -12,10 +12,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _script():  # noqa: ANN202 - a module object
-    spec = importlib.util.spec_from_file_location(
-        "check_reference_results", ROOT / "scripts" / "check_reference_results.py"
-    )
+def _script(name: str = "check_reference_results"):  # noqa: ANN202 - a module object
+    """One of scripts/*.py, loaded as a module (scripts/ is not a package)."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -88,7 +87,7 @@ def test_a_stale_breakdown_table_is_caught(tmp_path):
     runs = [results / "mini_v1" / "full", results / "mini_v1" / "frontier"]
     episodes = ROOT / "episodes" / "mini_v1.json.gz"
     table = results / "mini_v1" / "d0.md"
-    written = script_breakdown(runs, episodes)
+    written = _script("breakdown").breakdown_table(runs, episodes, ROOT / "scenes", "d0")
     table.write_text(written)
     assert script.check_breakdowns(results) == []
     first = written.splitlines()[2].split("|")[4]  # the first row's SR
@@ -96,11 +95,3 @@ def test_a_stale_breakdown_table_is_caught(tmp_path):
     assert script.check_breakdowns(results) == [
         f"{table}: differs from `scripts/breakdown.py --by d0`"
     ]
-
-
-def script_breakdown(runs: list[Path], episodes: Path) -> str:
-    """scripts/breakdown.py's d0 table of `runs`, as its --out writes it."""
-    spec = importlib.util.spec_from_file_location("breakdown", ROOT / "scripts" / "breakdown.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.breakdown(runs, episodes, ROOT / "scenes", "d0").to_markdown(index=False) + "\n"

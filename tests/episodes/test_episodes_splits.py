@@ -18,6 +18,7 @@ from objnav_mj.episodes.splits import (
     split_files,
     verify_split_files,
 )
+from objnav_mj.episodes.version import EPISODE_GENERATOR_VERSIONS
 from objnav_mj.paths import data_root
 from objnav_mj.scenes.version import GENERATOR_VERSIONS
 
@@ -82,7 +83,7 @@ def test_hard_tier_houses_regenerate_from_their_seeds(split, seed, tmp_path):
     each: `verify-split` checks them all)."""
     manifest = json.loads((data_root() / "episodes" / f"{split}.manifest.json").read_text())
     assert manifest["scene_generator_version"] == GENERATOR_VERSIONS[3]
-    assert manifest["episode_generator_version"] == "3.0.0"
+    assert manifest["episode_generator_version"] == EPISODE_GENERATOR_VERSIONS[3]
     assert (
         manifest["num_scenes"] == len(manifest["scene_seeds"]) and seed in manifest["scene_seeds"]
     )

@@ -7,7 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from objnav_mj.agent.learned_detector import LearnedDetector, ModelCard, card_path_for
+from objnav_mj.agent.learned_detector import LearnedDetector, ModelCard
+from objnav_mj.onnx_session import card_path_for
 from objnav_mj.perception.export import export_onnx
 from objnav_mj.perception.train import LAST, TrainConfig, TrainError, train
 from objnav_mj.types import CameraIntrinsics, Detection, Observation
