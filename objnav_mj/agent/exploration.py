@@ -95,12 +95,18 @@ class FrontierExploration(ExplorationStrategy):
         self.heading = 0.0  # the pose at the current step (the frontier features read it)
         self._gps = np.zeros(2)
         self.on_ranked: FrontierLog | None = None  # a data builder's hook; None when running
+        # the last selection's features: a ranking that read them hands them to on_ranked
+        self._features: tuple[list[Frontier], PlanGrid, np.ndarray] | None = None
 
     def rank(self, frontiers: list[Frontier], grid: PlanGrid) -> None:
         """Set each frontier's `value` (higher = more promising); default: all equal."""
 
     def features(self, frontiers: list[Frontier], grid: PlanGrid) -> np.ndarray:
-        """`frontier_features` of this selection, over the agent's sighting vocabulary."""
+        """`frontier_features` of this selection, over the agent's sighting vocabulary
+        (computed once per selection: the ranking and a data builder's hook both read them)."""
+        cached = self._features
+        if cached is not None and cached[0] is frontiers and cached[1] is grid:
+            return cached[2]
         st = self.state
         sight = st.sightings
         view = SelectionView(
@@ -112,7 +118,9 @@ class FrontierExploration(ExplorationStrategy):
             step=st.step,
             sightings=sight,
         )
-        return frontier_features(frontiers, grid, view, self.feature_spec())
+        features = frontier_features(frontiers, grid, view, self.feature_spec())
+        self._features = (frontiers, grid, features)
+        return features
 
     def feature_spec(self) -> FrontierFeatureSpec:
         """The feature spec of this strategy's features (the sighting vocabulary's)."""

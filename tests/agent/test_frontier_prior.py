@@ -111,3 +111,30 @@ def test_full_with_a_prior_ranks_by_path_plus_predicted_metres():
     chosen = frontiers[int(np.argmax(totals))]
     assert state.navigator.waypoint == chosen.xy
     assert state.navigator.waypoint_value == pytest.approx(max(totals), abs=0.01)
+
+
+def test_a_selection_computes_its_frontier_features_once(monkeypatch: pytest.MonkeyPatch):
+    """The ranking and a data builder's hook read the same features: one computation."""
+    from objnav_mj.agent import exploration
+
+    calls: list[int] = []
+    real = exploration.frontier_features
+
+    def counted(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(exploration, "frontier_features", counted)
+    state = episode_state(AgentConfig(variant="full"))
+    prior = load_frontier_prior()
+    state.sightings = Sightings(prior.spec.categories)
+    corridor(state, x0=-1.0, x1=4.0)
+    strategy = PriorRankedFrontier(state, prior)
+    seen: list[np.ndarray] = []
+    strategy.on_ranked = lambda fs, x: seen.append(x)
+    strategy.act(ORIGIN, 0.0, blocked=False)
+    assert len(calls) == 1 and len(seen) == 1
+    # a new selection (another frontier list) computes afresh
+    state.navigator.since_plan = 10**6
+    strategy.act(ORIGIN, 0.0, blocked=False)
+    assert len(calls) == 2 and len(seen) == 2
