@@ -50,9 +50,15 @@ ROWS = (
     Row(FRONTIER, "learned", (None, "frontier", "frontier")),
     Row(RANDOM, "learned", (None, "random", "random")),
     Row("oracle (geodesic shortest path)", "none", (None, "oracle", "oracle")),
-    Row("full_storeys (3-D GPS, a map per storey)", "learned", (None, "full_storeys", None)),
     Row(
-        "frontier_storeys (3-D GPS, a map per storey)", "learned", (None, "frontier_storeys", None)
+        "full_storeys (3-D GPS, a map per storey)",
+        "learned",
+        (None, "full_storeys", "full_storeys"),
+    ),
+    Row(
+        "frontier_storeys (3-D GPS, a map per storey)",
+        "learned",
+        (None, "frontier_storeys", "frontier_storeys"),
     ),
     Row(FULL, "gt_noisy", ("full", "full_gt_noisy", None)),
     Row(FRONTIER, "gt_noisy", ("frontier", "frontier_gt_noisy", None)),
