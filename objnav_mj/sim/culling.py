@@ -63,16 +63,18 @@ def camera_coords(boxes: np.ndarray, cam: Camera) -> np.ndarray:
 
 def in_view(xyz: np.ndarray, cam: Camera) -> np.ndarray:
     """(n,) whether each box (camera coordinates) may reach the view volume."""
-    x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2]
+    x, y, z = np.moveaxis(xyz, -1, 0)
     tx, ty = cam.tan_x * (1.0 + MARGIN), cam.tan_y * (1.0 + MARGIN)
     slack = MARGIN * cam.near
+    x_edge = tx * z + slack  # a corner is outside the left / right plane past +-x_edge
+    y_edge = ty * z + slack
     outside = (
         (z < cam.near - slack).all(axis=1)
         | (z > cam.far * (1.0 + MARGIN)).all(axis=1)
-        | (x > tx * z + slack).all(axis=1)
-        | (-x > tx * z + slack).all(axis=1)
-        | (y > ty * z + slack).all(axis=1)
-        | (-y > ty * z + slack).all(axis=1)
+        | (x > x_edge).all(axis=1)
+        | (x < -x_edge).all(axis=1)  # -x > edge, exactly (negation rounds nothing)
+        | (y > y_edge).all(axis=1)
+        | (y < -y_edge).all(axis=1)
     )
     return ~outside
 
@@ -103,11 +105,18 @@ def relevant_geoms(
     goal = targets & visible
     if not goal.any():
         return None
-    rects = screen_rects(xyz, cam)
-    g = rects[goal]
+    # only geoms that may be in view can be kept: rectangles and depths of those alone
+    shown = np.flatnonzero(visible)
+    boxes = xyz[shown]
+    rects = screen_rects(boxes, cam)
+    mine = goal[shown]
+    g = rects[mine]
     gx0, gx1, gy0, gy1 = g[:, 0].min(), g[:, 1].max(), g[:, 2].min(), g[:, 3].max()
-    far_goal = float(xyz[goal][..., 2].max()) * (1.0 + MARGIN) + MARGIN * cam.near
+    depth = boxes[..., 2]
+    far_goal = float(depth[mine].max()) * (1.0 + MARGIN) + MARGIN * cam.near
     overlaps = (rects[:, 0] <= gx1) & (rects[:, 1] >= gx0) & (rects[:, 2] <= gy1)
     overlaps &= rects[:, 3] >= gy0
-    nearer = xyz[..., 2].min(axis=1) < far_goal
-    return goal | always | (visible & overlaps & nearer)
+    nearer = depth.min(axis=1) < far_goal
+    keep = goal | always
+    keep[shown[overlaps & nearer]] = True
+    return keep
