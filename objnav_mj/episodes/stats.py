@@ -55,7 +55,7 @@ def episode_figures(world: World, episode: Episode) -> dict[str, float]:
         "start_room": float(start_room_has_goal(world, (x, y), start_storey, ids)),
         "single": float(len(ids) == 1),
         "cross": float(start_storey not in goal_storeys),
-        "two_storey": float(world.num_storeys > 1),
+        "multi_storey": float(world.num_storeys > 1),
     }
 
 
@@ -91,7 +91,7 @@ def split_statistics(
         eps += [episode_figures(world, ep) for ep in by_scene[scene_id]]
     n = len(eps)
     d0 = [e["d0"] for e in eps]
-    two = [e for e in eps if e["two_storey"]]
+    multi = [e for e in eps if e["multi_storey"]]
     per_house = Counter(ep.scene_id for ep in episodes)
     return {
         "houses": len(houses),
@@ -100,16 +100,16 @@ def split_statistics(
         "area_m2": _dist([h["area_m2"] for h in houses]),
         "rooms": _dist([h["rooms"] for h in houses]),
         "objects": _dist([h["objects"] for h in houses]),
-        "two_storey_houses": sum(h["storeys"] > 1 for h in houses),
+        "multi_storey_houses": sum(h["storeys"] > 1 for h in houses),
         "d0": _dist(d0),
         "share_d0_under_3m": float(np.mean([d < 3.0 for d in d0])) if n else 0.0,
         "share_goal_visible_from_start": float(np.mean([e["visible"] for e in eps])) if n else 0.0,
         "share_goal_in_start_room": float(np.mean([e["start_room"] for e in eps])) if n else 0.0,
         "share_single_instance": float(np.mean([e["single"] for e in eps])) if n else 0.0,
         "share_ratio_ge_1_2": float(np.mean([e["ratio"] >= 1.2 for e in eps])) if n else 0.0,
-        "two_storey_episodes": len(two),
-        "share_cross_storey_in_two_storey_houses": (
-            float(np.mean([e["cross"] for e in two])) if two else 0.0
+        "multi_storey_episodes": len(multi),
+        "share_cross_storey_in_multi_storey_houses": (
+            float(np.mean([e["cross"] for e in multi])) if multi else 0.0
         ),
         "categories": dict(sorted(Counter(ep.object_category for ep in episodes).items())),
         "d0_strata": _strata_counts(d0),
@@ -166,15 +166,15 @@ def format_statistics(name: str, stats: dict[str, Any]) -> str:
         f"  navigable area (m^2)     {dist('area_m2')}",
         f"  rooms per house          {dist('rooms')}",
         f"  objects per house        {dist('objects')}",
-        f"  multi-storey houses      {stats['two_storey_houses']} of {stats['houses']}",
+        f"  multi-storey houses      {stats['multi_storey_houses']} of {stats['houses']}",
         f"  d0 (m)                   {dist('d0')}",
         f"  d0 under 3 m             {pct('share_d0_under_3m')}",
         f"  goal visible from start  {pct('share_goal_visible_from_start')}",
         f"  goal in the start room   {pct('share_goal_in_start_room')}",
         f"  single-instance          {pct('share_single_instance')}",
         f"  geodesic/euclidean>=1.2  {pct('share_ratio_ge_1_2')}",
-        f"  cross-storey (multi-storey houses, {stats['two_storey_episodes']} episodes) "
-        f"{pct('share_cross_storey_in_two_storey_houses')}",
+        f"  cross-storey (multi-storey houses, {stats['multi_storey_episodes']} episodes) "
+        f"{pct('share_cross_storey_in_multi_storey_houses')}",
         "  categories               "
         + ", ".join(
             f"{c} {k} ({100.0 * k / max(stats['episodes'], 1):.0f}%)"

@@ -173,7 +173,7 @@ def test_split_stats_prints_the_v1_figures():
     d0 = [e.info["geodesic_distance"] for e in episodes]
     assert stats["d0"]["mean"] == pytest.approx(sum(d0) / len(d0))
     assert stats["share_d0_under_3m"] == pytest.approx(sum(d < 3 for d in d0) / 10)
-    assert stats["two_storey_houses"] == 0 and 20 < stats["area_m2"]["mean"] < 90
+    assert stats["multi_storey_houses"] == 0 and 20 < stats["area_m2"]["mean"] < 90
     assert sum(stats["categories"].values()) == 10
     strata = stats["d0_strata"]
     assert sum(strata.values()) == 10
