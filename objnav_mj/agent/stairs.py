@@ -54,11 +54,13 @@ def classify_steps(
         & (height <= standing + cfg.storeys.stair_max_height_m)
         & (horizontal < cfg.mapping.explore_range_m)
     )
-    b = np.minimum((horizontal / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
-    col_idx = np.broadcast_to(np.arange(cols)[None, :], (rows, cols))
+    # the used points only, in row-major order: their column, distance bin and height
+    col = np.nonzero(use)[1]
+    b = np.minimum((horizontal[use] / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
+    h = height[use]
     profile = np.full((cols, nbins + 1), -np.inf)
     profile[:, 0] = standing  # the agent's own cell
-    cell, value = _bin_max(col_idx[use] * (nbins + 1) + b[use] + 1, height[use])
+    cell, value = _bin_max(col * (nbins + 1) + b + 1, h)
     profile.reshape(-1)[cell] = value
     seen = np.isfinite(profile)
     # forward-fill empty bins with the last seen height (no evidence of a change there)
@@ -77,19 +79,24 @@ def classify_steps(
     rises = np.count_nonzero(walkable & (jump >= cfg.storeys.stair_min_rise_m), axis=1)
     falls = np.count_nonzero(walkable & (jump <= -cfg.storeys.stair_min_rise_m), axis=1)
     staircase = (rises >= cfg.storeys.stair_min_steps) | (falls >= cfg.storeys.stair_min_steps)
-    level = filled[:, 1:]  # the surface height of each bin
+    up = np.zeros((rows, cols), bool)
+    down = np.zeros((rows, cols), bool)
+    if not staircase.any():  # most frames: no column has a flight, nothing to mark
+        return StepPoints(up=up, down=down)
     # a point is on the staircase when its bin is walkable and it is not far below the
-    # bin's surface (the riser face up to the tread, not something under an overhang)
-    on = (
-        use
-        & staircase[None, :]
-        & walkable[col_idx, b]
-        & (height >= level[col_idx, b] - cfg.storeys.stair_max_rise_m)
-    )
+    # bin's surface (the riser face up to the tread, not something under an overhang); only
+    # the points of a staircase's columns can be
+    level = filled[:, 1:]  # the surface height of each bin
+    flat = np.flatnonzero(use)
+    pick = staircase[col]
+    flat, col, b, h = flat[pick], col[pick], b[pick], h[pick]
+    on = walkable[col, b] & (h >= level[col, b] - cfg.storeys.stair_max_rise_m)
     # from half a rise off the floor: the whole first riser is part of the flight (its foot
     # seen at a glance would otherwise stay an obstacle across the entry)
     floor = cfg.storeys.stair_min_rise_m / 2.0
-    return StepPoints(up=on & (height > floor), down=on & (height < -floor))
+    up.reshape(-1)[flat[on & (h > floor)]] = True
+    down.reshape(-1)[flat[on & (h < -floor)]] = True
+    return StepPoints(up=up, down=down)
 
 
 MM_PER_M = 1000.0
