@@ -240,14 +240,29 @@ def _ray(
 def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
     """Free distance (m) from the agent along map angle `angle` until an obstacle cell, capped
     at `max_ray_m`; unknown cells count as open. None without a map."""
-    if context.obstacle_map is None or context.agent_cell is None:
+    out = clearances_m(context, [angle], max_ray_m)
+    return None if out is None else out[0]
+
+
+def clearances_m(
+    context: PerceptionContext, angles: list[float], max_ray_m: float
+) -> list[float] | None:
+    """`clearance_m` along each of `angles`, the rays cast together (one array pass for all
+    of a step's rays, the same cells as `_ray` casts one at a time). None without a map."""
+    grid, cell = context.obstacle_map, context.agent_cell
+    if grid is None or cell is None:
         return None
-    values, inside = _ray(context, angle, max_ray_m)
-    hit = np.zeros(inside.size, dtype=bool)
-    hit[inside] = values == OBSTACLE
-    if not hit.any():
-        return max_ray_m
-    return float(np.argmax(hit)) / float(context.cells_per_metre)
+    ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
+    sin = np.array([[math.sin(a)] for a in angles])
+    cos = np.array([[math.cos(a)] for a in angles])
+    rows = np.round(cell[0] + ts * sin).astype(int)
+    cols = np.round(cell[1] + ts * cos).astype(int)
+    inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
+    hit = np.zeros(inside.shape, dtype=bool)
+    hit[inside] = grid[rows[inside], cols[inside]] == OBSTACLE
+    first = np.argmax(hit, axis=1)
+    cpm = float(context.cells_per_metre)
+    return [float(first[i]) / cpm if hit[i, first[i]] else max_ray_m for i in range(len(angles))]
 
 
 def stairs_in_thirds(
@@ -419,13 +434,14 @@ class PriorBackend:
         """Clearance ahead and per side along rays over the agent's own obstacle map."""
         w = self.table.scoring
         h = context.agent_heading
-        ahead = clearance_m(context, h, w.max_ray_m)
+        signs = (("left", 1.0), ("right", -1.0))
+        angles = [h] + [h + sign * math.radians(a) for _, sign in signs for a in w.side_rays_deg]
+        rays = clearances_m(context, angles, w.max_ray_m)
+        n = len(w.side_rays_deg)
+        ahead = None if rays is None else rays[0]
         sides = {
-            side: [
-                clearance_m(context, h + sign * math.radians(a), w.max_ray_m)
-                for a in w.side_rays_deg
-            ]
-            for side, sign in (("left", 1.0), ("right", -1.0))
+            side: [None] * n if rays is None else rays[1 + i * n : 1 + (i + 1) * n]
+            for i, (side, _) in enumerate(signs)
         }
         have_map = ahead is not None
         ahead_m = 1.0 if ahead is None else ahead
