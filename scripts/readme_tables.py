@@ -62,7 +62,7 @@ ROWS = (
     ),
     Row(FULL, "gt_noisy", ("full", "full_gt_noisy", "full_gt_noisy")),
     Row(FRONTIER, "gt_noisy", ("frontier", "frontier_gt_noisy", "frontier_gt_noisy")),
-    Row(RANDOM, "gt_noisy", ("random", "random_gt_noisy", None)),
+    Row(RANDOM, "gt_noisy", ("random", "random_gt_noisy", "random_gt_noisy")),
     Row("full_storeys", "gt_noisy", (None, "full_storeys_gt_noisy", None)),
     Row("frontier_storeys", "gt_noisy", (None, "frontier_storeys_gt_noisy", None)),
     Row(
