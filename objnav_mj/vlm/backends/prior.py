@@ -224,17 +224,26 @@ class CooccurrenceTable:
         return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b) + 1e-9))
 
 
+def _ray_cells(
+    context: PerceptionContext, angles: list[float], max_ray_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(rows, cols, inside), each (len(angles), steps): the map cells one cell apart along
+    each map angle from the agent out to `max_ray_m`, and whether each lies on the map."""
+    grid, cell = context.obstacle_map, context.agent_cell
+    ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
+    rows = np.round(cell[0] + ts * np.array([[math.sin(a)] for a in angles])).astype(int)
+    cols = np.round(cell[1] + ts * np.array([[math.cos(a)] for a in angles])).astype(int)
+    inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
+    return rows, cols, inside
+
+
 def _ray(
     context: PerceptionContext, angle: float, max_ray_m: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The map cells one cell apart along map angle `angle` from the agent out to `max_ray_m`:
-    (values of those inside the map, whether each step is inside). Needs a map."""
-    grid, cell = context.obstacle_map, context.agent_cell
-    ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
-    rows = np.round(cell[0] + ts * math.sin(angle)).astype(int)
-    cols = np.round(cell[1] + ts * math.cos(angle)).astype(int)
-    inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
-    return grid[rows[inside], cols[inside]], inside
+    """The cells of `_ray_cells` along one angle: (values of those inside the map, whether
+    each step is inside). Needs a map."""
+    rows, cols, inside = (a[0] for a in _ray_cells(context, [angle], max_ray_m))
+    return context.obstacle_map[rows[inside], cols[inside]], inside
 
 
 def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
@@ -248,16 +257,11 @@ def clearances_m(
     context: PerceptionContext, angles: list[float], max_ray_m: float
 ) -> list[float] | None:
     """`clearance_m` along each of `angles`, the rays cast together (one array pass for all
-    of a step's rays, the same cells as `_ray` casts one at a time). None without a map."""
-    grid, cell = context.obstacle_map, context.agent_cell
-    if grid is None or cell is None:
+    of a step's rays). None without a map."""
+    grid = context.obstacle_map
+    if grid is None or context.agent_cell is None:
         return None
-    ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
-    sin = np.array([[math.sin(a)] for a in angles])
-    cos = np.array([[math.cos(a)] for a in angles])
-    rows = np.round(cell[0] + ts * sin).astype(int)
-    cols = np.round(cell[1] + ts * cos).astype(int)
-    inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
+    rows, cols, inside = _ray_cells(context, angles, max_ray_m)
     hit = np.zeros(inside.shape, dtype=bool)
     hit[inside] = grid[rows[inside], cols[inside]] == OBSTACLE
     first = np.argmax(hit, axis=1)
