@@ -54,8 +54,9 @@ def classify_steps(
         & (height <= standing + cfg.storeys.stair_max_height_m)
         & (horizontal < cfg.mapping.explore_range_m)
     )
-    # the used points only, in row-major order: their column, distance bin and height
-    col = np.nonzero(use)[1]
+    # the used points only, in row-major order: flat index, column, distance bin and height
+    flat = np.flatnonzero(use)
+    col = flat % cols
     b = np.minimum((horizontal[use] / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
     h = height[use]
     profile = np.full((cols, nbins + 1), -np.inf)
@@ -87,7 +88,6 @@ def classify_steps(
     # bin's surface (the riser face up to the tread, not something under an overhang); only
     # the points of a staircase's columns can be
     level = filled[:, 1:]  # the surface height of each bin
-    flat = np.flatnonzero(use)
     pick = staircase[col]
     flat, col, b, h = flat[pick], col[pick], b[pick], h[pick]
     on = walkable[col, b] & (h >= level[col, b] - cfg.storeys.stair_max_rise_m)

@@ -438,27 +438,18 @@ class PriorBackend:
         """Clearance ahead and per side along rays over the agent's own obstacle map."""
         w = self.table.scoring
         h = context.agent_heading
-        signs = (("left", 1.0), ("right", -1.0))
-        angles = [h] + [h + sign * math.radians(a) for _, sign in signs for a in w.side_rays_deg]
-        rays = clearances_m(context, angles, w.max_ray_m)
-        n = len(w.side_rays_deg)
-        ahead = None if rays is None else rays[0]
-        sides = {
-            side: [None] * n if rays is None else rays[1 + i * n : 1 + (i + 1) * n]
-            for i, (side, _) in enumerate(signs)
-        }
-        have_map = ahead is not None
-        ahead_m = 1.0 if ahead is None else ahead
-        side_m = {k: (1.0 if v[0] is None else max(v)) for k, v in sides.items()}
-        width_m = None if not have_map else (sides["left"][-1] or 0.0) + (sides["right"][-1] or 0.0)
-        narrow = (
-            have_map
-            and width_m is not None
-            and width_m < w.narrow_space.max_width_m
-            and ahead_m > w.narrow_space.min_ahead_m
-        )
-        boxed = have_map and max(ahead_m, side_m["left"], side_m["right"]) < w.boxed_in_m
-        return FreeSpace(have_map, ahead_m, side_m, narrow, boxed)
+        left = [h + math.radians(a) for a in w.side_rays_deg]
+        right = [h - math.radians(a) for a in w.side_rays_deg]
+        rays = clearances_m(context, [h, *left, *right], w.max_ray_m)
+        if rays is None:  # no map: nothing is narrow or boxed in
+            return FreeSpace(False, 1.0, {"left": 1.0, "right": 1.0}, False, False)
+        ahead_m, n = rays[0], len(w.side_rays_deg)
+        left_m, right_m = rays[1 : 1 + n], rays[1 + n :]
+        side_m = {"left": max(left_m), "right": max(right_m)}
+        width_m = left_m[-1] + right_m[-1]  # across the agent along its last side rays
+        narrow = width_m < w.narrow_space.max_width_m and ahead_m > w.narrow_space.min_ahead_m
+        boxed = max(ahead_m, side_m["left"], side_m["right"]) < w.boxed_in_m
+        return FreeSpace(True, ahead_m, side_m, narrow, boxed)
 
     def _name_room(self, dets: list[RegionDetection], space: FreeSpace) -> tuple[str, str]:
         """The room whose table rows the detections support most, and why."""
