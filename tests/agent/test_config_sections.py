@@ -3,7 +3,6 @@ generated field reference in docs/ up to date."""
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import pytest
@@ -16,6 +15,7 @@ from objnav_mj.agent.config import (
     flat_key_paths,
     nest_flat_keys,
 )
+from tests.testkit import load_script
 
 ROOT = Path(__file__).parents[2]
 
@@ -101,24 +101,15 @@ def test_a_leaf_name_used_in_two_sections_is_refused():
         flat_key_paths(Twice)
 
 
-def _reference_script():
-    spec = importlib.util.spec_from_file_location(
-        "make_config_reference", ROOT / "scripts" / "make_config_reference.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_committed_field_reference_is_up_to_date():
-    module = _reference_script()
+    module = load_script("make_config_reference")
     assert (ROOT / "docs" / "config-reference.md").read_text() == module.render(), (
         "docs/config-reference.md is stale: run python scripts/make_config_reference.py"
     )
 
 
 def test_the_reference_lists_every_leaf_with_its_default():
-    text = _reference_script().render()
+    text = load_script("make_config_reference").render()
     for dotted in _leaves(AgentConfig):
         name = dotted.rsplit(".", 1)[-1]
         assert f"| `{name}` |" in text, dotted

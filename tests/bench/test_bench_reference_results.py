@@ -2,22 +2,20 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import shutil
 from pathlib import Path
 
 import pytest
 
+from tests.testkit import load_script
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def _script(name: str = "check_reference_results"):  # noqa: ANN202 - a module object
-    """One of scripts/*.py, loaded as a module (scripts/ is not a package)."""
-    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """One of scripts/*.py (check_reference_results unless named), loaded as a module."""
+    return load_script(name)
 
 
 @pytest.mark.slow

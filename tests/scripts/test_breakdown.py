@@ -1,21 +1,11 @@
 """scripts/breakdown.py groups a run's records by where the goal is (mini: one two-storey and
 one one-storey house) or by d0 bin."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 from objnav_mj.episodes.schema import load_episodes
 from objnav_mj.paths import data_root
-
-SCRIPT = Path(__file__).parents[2] / "scripts" / "breakdown.py"
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location("breakdown", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from tests.testkit import load_script
 
 
 def test_groups_follow_the_episode_info_and_house_storeys(tmp_path):
@@ -35,7 +25,9 @@ def test_groups_follow_the_episode_info_and_house_storeys(tmp_path):
         for e in episodes
     ]
     (run / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in records))
-    table = _module().breakdown([run], root / "episodes" / "mini.json.gz", root / "scenes")
+    table = load_script("breakdown").breakdown(
+        [run], root / "episodes" / "mini.json.gz", root / "scenes"
+    )
     rows = {r["goal"]: r for r in table.to_dict("records")}
     n_cross = sum(bool(e.info["cross_storey"]) for e in episodes)
     assert rows["multi-storey, other storey"]["N"] == n_cross
@@ -64,7 +56,9 @@ def test_d0_groups_follow_the_episodes_geodesic_distance(tmp_path):
         for e in episodes
     ]
     (run / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in records))
-    table = _module().breakdown([run], root / "episodes" / "mini.json.gz", root / "scenes", "d0")
+    table = load_script("breakdown").breakdown(
+        [run], root / "episodes" / "mini.json.gz", root / "scenes", "d0"
+    )
     rows = table.to_dict("records")
     assert sum(r["N"] for r in rows) == len(episodes)
     for r in rows:

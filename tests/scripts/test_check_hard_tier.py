@@ -2,7 +2,6 @@
 on generated v3 houses they agree with the package's (scenes/layout_stats.py), its navigable
 area estimate stays near the validation grid's, and missed bars exit 1."""
 
-import importlib.util
 import json
 import subprocess
 import sys
@@ -15,15 +14,9 @@ from objnav_mj.scenes.layout_stats import house_layout
 from objnav_mj.scenes.metadata import load_metadata
 from objnav_mj.scenes.scene_model import load_model
 from objnav_mj.scenes.stats import house_stats
+from tests.testkit import load_script
 
 SCRIPT = Path(__file__).parents[2] / "scripts" / "check_hard_tier.py"
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location("check_hard_tier", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +28,7 @@ def houses(tmp_path_factory) -> Path:
 
 
 def test_the_script_agrees_with_the_package_figures(houses: Path):
-    check = _module()
+    check = load_script("check_hard_tier")
     for sidecar in sorted(houses.glob("*.json")):
         mine = check.house_figures(json.loads(sidecar.read_text()))
         meta = load_metadata(sidecar)

@@ -1,22 +1,13 @@
 """scripts/paired_sources.py splits a paired SPL difference into the episodes both runs solve
 and those only one of them solves; the parts add up to the whole."""
 
-import importlib.util
 from pathlib import Path
 
 import pytest
 
 from objnav_mj.bench.records import RecordWriter
 from tests.bench.record_kit import full_record
-
-SCRIPT = Path(__file__).parents[2] / "scripts" / "paired_sources.py"
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location("paired_sources", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from tests.testkit import load_script
 
 
 def _run(path: Path, outcomes: list[tuple[bool, float, int, float]]) -> Path:
@@ -49,7 +40,9 @@ def test_parts_follow_the_outcomes_and_add_up(tmp_path):
         [(True, 0.4, 90, 12.0), (True, 0.5, 70, 10.0), (False, 0.0, 500, 0.0), (True, 0.3, 99, 9.0)]
         + [(False, 0.0, 500, 0.0)],
     )
-    rows = {r["part"]: r for r in _module().paired_sources(a, b).to_dict("records")}
+    rows = {
+        r["part"]: r for r in load_script("paired_sources").paired_sources(a, b).to_dict("records")
+    }
     assert rows["both solve"]["episodes"] == 2
     assert rows["both solve"]["SPL diff (points)"] == "+10.0"  # (40 + 10) / 5 episodes
     assert rows["both solve"]["median steps A / B"] == "50 / 80"
@@ -64,4 +57,4 @@ def test_runs_on_different_episodes_are_refused(tmp_path):
     a = _run(tmp_path / "a", [(True, 0.5, 10, 5.0)])
     b = _run(tmp_path / "b", [(True, 0.5, 10, 5.0), (True, 0.5, 10, 5.0)])
     with pytest.raises(SystemExit, match="different episodes"):
-        _module().paired_sources(a, b)
+        load_script("paired_sources").paired_sources(a, b)

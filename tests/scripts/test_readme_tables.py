@@ -5,21 +5,12 @@ the check, and the table follows the run reports and configs it is made from."""
 from __future__ import annotations
 
 import csv
-import importlib.util
 import shutil
-import sys
 from pathlib import Path
 
+from tests.testkit import load_script
+
 ROOT = Path(__file__).resolve().parents[2]
-SCRIPT = ROOT / "scripts" / "readme_tables.py"
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location("readme_tables", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # its dataclass looks its module up by name
-    spec.loader.exec_module(module)
-    return module
 
 
 def _table_block(text: str, m) -> str:
@@ -50,7 +41,7 @@ def _set_figure(overall: Path, key: str, value: str) -> None:
 
 
 def test_readme_and_tiers_file_agree_with_results(capsys):
-    m = _module()
+    m = load_script("readme_tables")
     assert m.main_cli(["--check"]) == 0, capsys.readouterr().out
     block = _table_block((ROOT / "README.md").read_text(), m)
     rows = [line for line in block.splitlines() if line.startswith("| ") and "---" not in line]
@@ -62,7 +53,7 @@ def test_readme_and_tiers_file_agree_with_results(capsys):
 
 
 def test_a_figure_edited_by_hand_fails_the_check(tmp_path, capsys):
-    m = _module()
+    m = load_script("readme_tables")
     text = (ROOT / "README.md").read_text()
     head, block = text.split(m.BEGIN, 1)
     row = next(line for line in block.splitlines() if line.startswith(f"| {m.FRONTIER} |"))
@@ -78,7 +69,7 @@ def test_a_figure_edited_by_hand_fails_the_check(tmp_path, capsys):
 
 
 def test_table_follows_the_run_reports(tmp_path):
-    m = _module()
+    m = load_script("readme_tables")
     results = tmp_path / "results"
     _copy_reports(m, results)
     _set_figure(results / "val" / "frontier" / "report" / "overall.csv", "SPL", "12.3456")
@@ -91,7 +82,7 @@ def test_table_follows_the_run_reports(tmp_path):
 
 
 def test_a_missing_run_is_a_one_line_error(tmp_path, capsys):
-    m = _module()
+    m = load_script("readme_tables")
     results = tmp_path / "results"
     _copy_reports(m, results)
     shutil.rmtree(results / "val" / "oracle")
@@ -101,7 +92,7 @@ def test_a_missing_run_is_a_one_line_error(tmp_path, capsys):
 
 
 def test_a_run_under_the_wrong_detector_is_refused(tmp_path, capsys):
-    m = _module()
+    m = load_script("readme_tables")
     results = tmp_path / "results"
     _copy_reports(m, results)
     config = results / "val" / "full_gt_noisy" / "config.yaml"
