@@ -58,7 +58,9 @@ def _same_files(expected_dir: Path, actual_dir: Path, names: list[str]) -> list[
 def check_reports(results: Path, tmp: Path) -> list[str]:
     """Regenerate every committed report/ and split comparison; list the files that differ."""
     problems = []
-    for report in sorted(results.glob("*/*/report")):
+    for report in sorted(
+        p for p in results.rglob("report") if (p.parent / "episodes.jsonl").is_file()
+    ):
         run_dir = report.parent
         out = tmp / run_dir.relative_to(results) / "report"
         _invoke(["report", str(run_dir), "--out", str(out)])

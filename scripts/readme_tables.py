@@ -45,6 +45,8 @@ PAPER_ROW = (("Gibson", "80.2", "53.0"), ("HM3D", "54.3", "31.1"), ("MP3D", "36.
 FULL = "full (`prior` scorer + frontier prior)"
 FRONTIER = "frontier (nearest frontier, no VLM)"
 RANDOM = "random (random walk + detector)"
+ORACLE_RANKED = "oracle_ranked_storeys (privileged ceiling)"
+VALUE_MAP_ORACLE = "full_storeys, `--vlm oracle`, value map alone (privileged)"
 ROWS = (
     Row(FULL, "learned", (None, "full", "full")),
     Row(FRONTIER, "learned", (None, "frontier", "frontier")),
@@ -60,21 +62,15 @@ ROWS = (
         "learned",
         (None, "frontier_storeys", "frontier_storeys"),
     ),
+    Row(ORACLE_RANKED, "learned", (None, "oracle_ranked_storeys", None)),
+    Row(VALUE_MAP_ORACLE, "learned", (None, "full_storeys_oracle", None)),
     Row(FULL, "gt_noisy", ("full", "full_gt_noisy", "full_gt_noisy")),
     Row(FRONTIER, "gt_noisy", ("frontier", "frontier_gt_noisy", "frontier_gt_noisy")),
     Row(RANDOM, "gt_noisy", ("random", "random_gt_noisy", "random_gt_noisy")),
     Row("full_storeys", "gt_noisy", (None, "full_storeys_gt_noisy", None)),
     Row("frontier_storeys", "gt_noisy", (None, "frontier_storeys_gt_noisy", None)),
-    Row(
-        "oracle_ranked_storeys (privileged ceiling)",
-        "gt_noisy",
-        (None, "oracle_ranked_storeys_gt_noisy", None),
-    ),
-    Row(
-        "full_storeys, `--vlm oracle`, value map alone (privileged)",
-        "gt_noisy",
-        (None, "full_storeys_oracle_gt_noisy", None),
-    ),
+    Row(ORACLE_RANKED, "gt_noisy", (None, "oracle_ranked_storeys_gt_noisy", None)),
+    Row(VALUE_MAP_ORACLE, "gt_noisy", (None, "full_storeys_oracle_gt_noisy", None)),
 )
 TIERS_FILE = "tiers.md"
 TIERS_INTRO = (
