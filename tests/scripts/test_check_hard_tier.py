@@ -14,9 +14,9 @@ from objnav_mj.scenes.layout_stats import house_layout
 from objnav_mj.scenes.metadata import load_metadata
 from objnav_mj.scenes.scene_model import load_model
 from objnav_mj.scenes.stats import house_stats
-from tests.testkit import load_script
+from tests.testkit import SCRIPTS, load_script
 
-SCRIPT = Path(__file__).parents[2] / "scripts" / "check_hard_tier.py"
+SCRIPT = SCRIPTS / "check_hard_tier.py"
 
 
 @pytest.fixture(scope="module")
