@@ -171,12 +171,18 @@ def test_compare_sets_privileged_rows_apart(runs: dict[str, Path]) -> None:
     assert "privileged" in page
 
 
-def test_headroom_preset_resolves_the_noise_levels() -> None:
+def test_headroom_preset_resolves_its_runs() -> None:
     preset = load_preset("headroom")
     configs = resolve_runs(preset, {"split": "mini"}, ["agent.detector=gt_noisy"])
-    noise = {n: c.vlm.oracle_noise for n, c in configs.items() if c.vlm.backend == "oracle"}
-    assert sorted(noise.values()) == [0.0, 0.25, 0.5, 0.75, 1.0]
-    assert {n for n, c in configs.items() if c.privileged} == {*noise, "oracle_ranked"}
+    curve = {n: c for n, c in configs.items() if n.startswith("oracle_noise_")}
+    assert sorted(c.vlm.oracle_noise for c in curve.values()) == [0.0, 0.25, 0.5, 0.75, 1.0]
+    assert {c.agent.exploration.frontier_prior for c in curve.values()} == {"none"}
+    full = configs["oracle_prior"]  # the default agent, the oracle's values in its ranking
+    assert (full.vlm.backend, full.vlm.oracle_noise) == ("oracle", 0.0)
+    assert full.agent.exploration.frontier_prior == "learned"
+    assert full.agent.exploration.value_weight_m > 0
+    privileged = {n for n, c in configs.items() if c.privileged}
+    assert privileged == {*curve, "oracle_prior", "oracle_ranked"}
     assert not configs["frontier_storeys"].privileged
 
 
