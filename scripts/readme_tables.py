@@ -47,6 +47,7 @@ FRONTIER = "frontier (nearest frontier, no VLM)"
 RANDOM = "random (random walk + detector)"
 ORACLE_RANKED = "oracle_ranked_storeys (privileged ceiling)"
 VALUE_MAP_ORACLE = "full_storeys, `--vlm oracle`, value map alone (privileged)"
+PRIOR_ORACLE = "full_storeys, `--vlm oracle`, frontier prior + value map (privileged)"
 ROWS = (
     Row(FULL, "learned", (None, "full", "full")),
     Row(FRONTIER, "learned", (None, "frontier", "frontier")),
@@ -64,6 +65,7 @@ ROWS = (
     ),
     Row(ORACLE_RANKED, "learned", (None, "oracle_ranked_storeys", None)),
     Row(VALUE_MAP_ORACLE, "learned", (None, "full_storeys_oracle", None)),
+    Row(PRIOR_ORACLE, "learned", (None, "full_storeys_oracle_prior", None)),
     Row(FULL, "gt_noisy", ("full", "full_gt_noisy", "full_gt_noisy")),
     Row(FRONTIER, "gt_noisy", ("frontier", "frontier_gt_noisy", "frontier_gt_noisy")),
     Row(RANDOM, "gt_noisy", ("random", "random_gt_noisy", "random_gt_noisy")),
@@ -71,6 +73,7 @@ ROWS = (
     Row("frontier_storeys", "gt_noisy", (None, "frontier_storeys_gt_noisy", None)),
     Row(ORACLE_RANKED, "gt_noisy", (None, "oracle_ranked_storeys_gt_noisy", None)),
     Row(VALUE_MAP_ORACLE, "gt_noisy", (None, "full_storeys_oracle_gt_noisy", None)),
+    Row(PRIOR_ORACLE, "gt_noisy", (None, "full_storeys_oracle_prior_gt_noisy", None)),
 )
 TIERS_FILE = "tiers.md"
 TIERS_INTRO = (
