@@ -87,3 +87,51 @@ def test_without_storeys_or_weights_the_stairs_change_nothing(tmp_path):
     assert _scores(_ctx(_stairs_ahead(), storey=None), table) == plain
     shipped = _scores(_ctx(np.full((200, 200), FREE, np.uint8)))
     assert _scores(_ctx(_stairs_ahead())) == shipped
+
+
+def _walked_thirds(ctx: PerceptionContext, fov_deg: float, max_ray_m: float, rays: int) -> dict:
+    """stairs_in_thirds by walking each ray cell by cell (the definition, one ray at a time)."""
+    half = math.radians(fov_deg) / 2.0
+    edges = {"left": (half / 3, half), "center": (-half / 3, half / 3), "right": (-half, -half / 3)}
+    grid, (r0, c0) = ctx.obstacle_map, ctx.agent_cell
+    steps = int(max_ray_m * float(ctx.cells_per_metre))
+    out = {}
+    for region, (lo, hi) in edges.items():
+        hits = 0
+        for a in np.linspace(lo, hi, rays):
+            angle = ctx.agent_heading + float(a)
+            for t in range(1, steps + 1):
+                r, c = round(r0 + t * math.sin(angle)), round(c0 + t * math.cos(angle))
+                if not (0 <= r < grid.shape[0] and 0 <= c < grid.shape[1]):
+                    continue
+                if grid[r, c] == OBSTACLE:
+                    break
+                if grid[r, c] == STAIRS:
+                    hits += 1
+                    break
+        out[region] = hits / rays
+    return out
+
+
+def test_stairs_in_thirds_matches_walking_each_ray() -> None:
+    """The rays cast together give each third the same share as walking them one by one,
+    off-map cells, walls and a start outside the map included."""
+    rng = np.random.default_rng(7)
+    hits = 0
+    for _ in range(200):
+        h, w = (int(v) for v in rng.integers(5, 60, 2))
+        grid = rng.choice([0, FREE, OBSTACLE, STAIRS], size=(h, w), p=[0.3, 0.4, 0.2, 0.1])
+        ctx = dataclasses.replace(
+            _ctx(grid.astype(np.uint8), heading=float(rng.uniform(-math.pi, math.pi))),
+            agent_cell=(int(rng.integers(-3, h + 3)), int(rng.integers(-3, w + 3))),
+        )
+        args = (
+            ctx,
+            float(rng.uniform(40, 120)),
+            float(rng.uniform(0.5, 3.0)),
+            int(rng.integers(1, 6)),
+        )
+        shares = stairs_in_thirds(*args)
+        assert shares == pytest.approx(_walked_thirds(*args))
+        hits += any(shares.values())
+    assert hits > 50  # the maps do put stairs in view

@@ -237,15 +237,6 @@ def _ray_cells(
     return rows, cols, inside
 
 
-def _ray(
-    context: PerceptionContext, angle: float, max_ray_m: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """The cells of `_ray_cells` along one angle: (values of those inside the map, whether
-    each step is inside). Needs a map."""
-    rows, cols, inside = (a[0] for a in _ray_cells(context, [angle], max_ray_m))
-    return context.obstacle_map[rows[inside], cols[inside]], inside
-
-
 def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
     """Free distance (m) from the agent along map angle `angle` until an obstacle cell, capped
     at `max_ray_m`; unknown cells count as open. None without a map."""
@@ -280,14 +271,21 @@ def stairs_in_thirds(
         return out
     half = math.radians(fov_deg) / 2.0
     edges = {"left": (half / 3, half), "center": (-half / 3, half / 3), "right": (-half, -half / 3)}
-    for region, (lo, hi) in edges.items():
-        hits = 0
-        for a in np.linspace(lo, hi, rays):
-            line, _ = _ray(context, context.agent_heading + float(a), max_ray_m)
-            blocked = np.flatnonzero(line == OBSTACLE)
-            line = line[: blocked[0]] if blocked.size else line
-            hits += bool((line == STAIRS).any())
-        out[region] = hits / rays
+    angles = [
+        context.agent_heading + float(a)
+        for lo, hi in edges.values()
+        for a in np.linspace(lo, hi, rays)
+    ]
+    rows, cols, inside = _ray_cells(context, angles, max_ray_m)  # every ray of the step at once
+    values = np.zeros(inside.shape, dtype=grid.dtype)  # cells off the map: neither kind
+    values[inside] = grid[rows[inside], cols[inside]]
+    obstacle = values == OBSTACLE
+    steps = inside.shape[1]
+    first_obstacle = np.where(obstacle.any(axis=1), np.argmax(obstacle, axis=1), steps)
+    before = np.arange(steps)[None, :] < first_obstacle[:, None]
+    meets = ((values == STAIRS) & before).any(axis=1).reshape(len(edges), rays)
+    for region, hits in zip(edges, meets, strict=True):
+        out[region] = int(hits.sum()) / rays
     return out
 
 
