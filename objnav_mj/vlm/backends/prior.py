@@ -33,7 +33,7 @@ from objnav_mj.safe_yaml import load_yaml_text
 from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
-from objnav_mj.vlm.map_image import OBSTACLE, STAIRS
+from objnav_mj.vlm.map_image import OBSTACLE, STAIRS, UNKNOWN
 from objnav_mj.vlm.prompts import action_phrase, target_name
 
 PRIOR_NAME = "prior-scorer (no VLM)"
@@ -224,17 +224,17 @@ class CooccurrenceTable:
         return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b) + 1e-9))
 
 
-def _ray_cells(
-    context: PerceptionContext, angles: list[float], max_ray_m: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(rows, cols, inside), each (len(angles), steps): the map cells one cell apart along
-    each map angle from the agent out to `max_ray_m`, and whether each lies on the map."""
+def _ray_values(context: PerceptionContext, angles: list[float], max_ray_m: float) -> np.ndarray:
+    """(len(angles), steps): the map's value at the cells one cell apart along each map angle
+    from the agent out to `max_ray_m`, UNKNOWN where a cell lies off the map."""
     grid, cell = context.obstacle_map, context.agent_cell
     ts = np.arange(1, int(max_ray_m * float(context.cells_per_metre)) + 1)
     rows = np.round(cell[0] + ts * np.array([[math.sin(a)] for a in angles])).astype(int)
     cols = np.round(cell[1] + ts * np.array([[math.cos(a)] for a in angles])).astype(int)
     inside = (rows >= 0) & (rows < grid.shape[0]) & (cols >= 0) & (cols < grid.shape[1])
-    return rows, cols, inside
+    values = np.full(inside.shape, UNKNOWN, dtype=grid.dtype)
+    values[inside] = grid[rows[inside], cols[inside]]
+    return values
 
 
 def clearance_m(context: PerceptionContext, angle: float, max_ray_m: float) -> float | None:
@@ -252,9 +252,7 @@ def clearances_m(
     grid = context.obstacle_map
     if grid is None or context.agent_cell is None:
         return None
-    rows, cols, inside = _ray_cells(context, angles, max_ray_m)
-    hit = np.zeros(inside.shape, dtype=bool)
-    hit[inside] = grid[rows[inside], cols[inside]] == OBSTACLE
+    hit = _ray_values(context, angles, max_ray_m) == OBSTACLE
     first = np.argmax(hit, axis=1)
     cpm = float(context.cells_per_metre)
     return [float(first[i]) / cpm if hit[i, first[i]] else max_ray_m for i in range(len(angles))]
@@ -276,14 +274,9 @@ def stairs_in_thirds(
         for lo, hi in edges.values()
         for a in np.linspace(lo, hi, rays)
     ]
-    rows, cols, inside = _ray_cells(context, angles, max_ray_m)  # every ray of the step at once
-    values = np.zeros(inside.shape, dtype=grid.dtype)  # cells off the map: neither kind
-    values[inside] = grid[rows[inside], cols[inside]]
-    obstacle = values == OBSTACLE
-    steps = inside.shape[1]
-    first_obstacle = np.where(obstacle.any(axis=1), np.argmax(obstacle, axis=1), steps)
-    before = np.arange(steps)[None, :] < first_obstacle[:, None]
-    meets = ((values == STAIRS) & before).any(axis=1).reshape(len(edges), rays)
+    values = _ray_values(context, angles, max_ray_m)  # every ray of the step at once
+    before_obstacle = ~np.logical_or.accumulate(values == OBSTACLE, axis=1)
+    meets = ((values == STAIRS) & before_obstacle).any(axis=1).reshape(len(edges), rays)
     for region, hits in zip(edges, meets, strict=True):
         out[region] = int(hits.sum()) / rays
     return out
