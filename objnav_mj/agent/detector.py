@@ -170,8 +170,10 @@ def describe_all(dets: list[Detection], depth: np.ndarray, stride: int = 2) -> l
 
 def _describe(det: Detection, strided_depth: np.ndarray, stride: int) -> DetectionInfo:
     """`describe` with the depth already strided; the mask is read inside its bounding box."""
-    m = det.mask[stride // 2 :: stride, stride // 2 :: stride]
-    cols = np.flatnonzero(m.any(axis=0))
+    o = stride // 2
+    m = det.mask[o::stride, o::stride]
+    # the columns hit, from the whole rows (contiguous, so one fast OR down the rows)
+    cols = np.flatnonzero(det.mask[o::stride].any(axis=0)[o::stride])
     if cols.size:
         c0, c1 = int(cols[0]), int(cols[-1]) + 1
         rows = np.flatnonzero(m[:, c0:c1].any(axis=1))
@@ -182,10 +184,20 @@ def _describe(det: Detection, strided_depth: np.ndarray, stride: int) -> Detecti
     else:
         area, d = 0, strided_depth[:0, 0]
     d = d[d > 0]
-    dist = float(np.median(d)) if d.size else float("nan")
+    dist = median(d) if d.size else float("nan")
     w = m.shape[1]
     cx = float(cols.mean()) if cols.size else w / 2.0
     region = "left" if cx < w / 3.0 else ("right" if cx >= 2.0 * w / 3.0 else "center")
     return DetectionInfo(
         detection=det, pixel_area=area, distance=dist, region=region, column=(cx + 0.5) * stride
     )
+
+
+def median(values: np.ndarray) -> float:
+    """`np.median` of a non-empty 1-D array without NaNs, the same value (the two middle
+    elements' mean in the array's dtype) without its general-case overhead."""
+    k = values.size // 2
+    if values.size % 2:
+        return float(np.partition(values, k)[k])
+    part = np.partition(values, (k - 1, k))
+    return float((part[k - 1] + part[k]) / 2)

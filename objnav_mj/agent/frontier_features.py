@@ -25,6 +25,7 @@ import cv2
 import numpy as np
 
 from objnav_mj.agent.frontiers import Frontier
+from objnav_mj.agent.geometry import cells_of
 from objnav_mj.agent.planner import PlanGrid
 from objnav_mj.agent.sightings import Sightings
 from objnav_mj.constants import TARGET_CATEGORIES
@@ -117,7 +118,7 @@ def frontier_features(
     obstacle = cv2.integral((~grid.navigable & ~grid.unknown).astype(np.uint8))
     boxes = [_box_shares(grid, unknown, xy, b) for b in BOX_M]
     boxes += [_box_shares(grid, obstacle, xy, b) for b in BOX_M]
-    known_r, known_c = np.nonzero(~grid.unknown)
+    known_r, known_c = cells_of(~grid.unknown)
     area = known_r.size * grid.cell_m**2
     if known_r.size:
         kx, ky = grid.to_xy(known_r.mean(), known_c.mean())

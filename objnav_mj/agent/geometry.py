@@ -117,3 +117,11 @@ def dominant_orientation(x: np.ndarray, y: np.ndarray, bin_m: float = 0.1) -> fl
     fine = best + np.radians(np.arange(-1.5, 1.51, 0.5))
     best = float(fine[int(np.argmax([score(p) for p in fine]))])
     return best % (math.pi / 2.0)
+
+
+def cells_of(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`np.nonzero` of a 2-D mask (rows, cols in row-major order): one flat scan and a
+    division, about a third of the cost of the 2-D scan on a map window."""
+    flat = np.flatnonzero(mask)
+    rows = flat // mask.shape[1]
+    return rows, flat - rows * mask.shape[1]

@@ -366,7 +366,8 @@ class ObstacleMap:
             return out
         sub = self.explored[R0:R1, C0:C1].copy()
         sub[self.obstacle[R0:R1, C0:C1] > 0] = 2
-        sub[self.stairs[R0:R1, C0:C1] > 0] = 3
+        if self.has_stairs:
+            sub[self.stairs[R0:R1, C0:C1] > 0] = 3
         out[R0 - r0 : R1 - r0, C0 - c0 : C1 - c0] = sub
         return out
 

@@ -59,26 +59,24 @@ def classify_steps(
     col = flat % cols
     b = np.minimum((horizontal[use] / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
     h = height[use]
-    profile = np.full((cols, nbins + 1), -np.inf)
-    profile[:, 0] = standing  # the agent's own cell
-    cell, value = _bin_max(col * (nbins + 1) + b + 1, h)
+    # bins x columns: the walks outwards run down axis 0, one vector operation per bin
+    profile = np.full((nbins + 1, cols), -np.inf)
+    profile[0] = standing  # the agent's own cell
+    cell, value = _bin_max((b + 1) * cols + col, h)
     profile.reshape(-1)[cell] = value
     seen = np.isfinite(profile)
     # forward-fill empty bins with the last seen height (no evidence of a change there)
-    last = np.maximum.accumulate(np.where(seen, np.arange(nbins + 1)[None, :], 0), axis=1)
-    filled = np.take_along_axis(profile, last, axis=1)
-    jump = np.diff(filled, axis=1)  # (cols, nbins): change entering bin k
+    last = np.maximum.accumulate(np.where(seen, np.arange(nbins + 1)[:, None], 0), axis=0)
+    filled = profile[last, np.arange(cols)]
+    jump = np.diff(filled, axis=0)  # (nbins, cols): change entering bin k
     # the camera cannot see the floor near its feet: steps going down may hide in a gap of
     # unseen bins, so a fall after a gap may be one rise per `stair_min_run_m` of gap
-    gap_m = (np.arange(1, nbins + 1)[None, :] - last[:, :-1]) * cfg.storeys.stair_bin_m
-    max_fall = cfg.storeys.stair_max_rise_m * np.maximum(
-        1.0, np.floor(gap_m / cfg.storeys.stair_min_run_m)
-    )
+    max_fall = _max_fall(nbins, cfg)[np.arange(1, nbins + 1)[:, None] - last[:-1]]
     max_rise = max_fall if on_stairs else cfg.storeys.stair_max_rise_m
     ok = (jump <= max_rise) & (jump >= -max_fall)
-    walkable = np.logical_and.accumulate(ok, axis=1)
-    rises = np.count_nonzero(walkable & (jump >= cfg.storeys.stair_min_rise_m), axis=1)
-    falls = np.count_nonzero(walkable & (jump <= -cfg.storeys.stair_min_rise_m), axis=1)
+    walkable = np.logical_and.accumulate(ok, axis=0)
+    rises = np.count_nonzero(walkable & (jump >= cfg.storeys.stair_min_rise_m), axis=0)
+    falls = np.count_nonzero(walkable & (jump <= -cfg.storeys.stair_min_rise_m), axis=0)
     staircase = (rises >= cfg.storeys.stair_min_steps) | (falls >= cfg.storeys.stair_min_steps)
     up = np.zeros((rows, cols), bool)
     down = np.zeros((rows, cols), bool)
@@ -87,16 +85,24 @@ def classify_steps(
     # a point is on the staircase when its bin is walkable and it is not far below the
     # bin's surface (the riser face up to the tread, not something under an overhang); only
     # the points of a staircase's columns can be
-    level = filled[:, 1:]  # the surface height of each bin
+    level = filled[1:]  # the surface height of each bin
     pick = staircase[col]
     flat, col, b, h = flat[pick], col[pick], b[pick], h[pick]
-    on = walkable[col, b] & (h >= level[col, b] - cfg.storeys.stair_max_rise_m)
+    on = walkable[b, col] & (h >= level[b, col] - cfg.storeys.stair_max_rise_m)
     # from half a rise off the floor: the whole first riser is part of the flight (its foot
     # seen at a glance would otherwise stay an obstacle across the entry)
     floor = cfg.storeys.stair_min_rise_m / 2.0
     up.reshape(-1)[flat[on & (h > floor)]] = True
     down.reshape(-1)[flat[on & (h < -floor)]] = True
     return StepPoints(up=up, down=down)
+
+
+def _max_fall(nbins: int, config: AgentConfig) -> np.ndarray:
+    """The largest fall allowed after a gap of g bins since the last seen one, indexed by g
+    (0..nbins): one rise per `stair_min_run_m` of gap, at least one."""
+    sc = config.storeys
+    gap_m = np.arange(nbins + 1) * sc.stair_bin_m
+    return sc.stair_max_rise_m * np.maximum(1.0, np.floor(gap_m / sc.stair_min_run_m))
 
 
 MM_PER_M = 1000.0

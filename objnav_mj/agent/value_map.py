@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from objnav_mj.agent.config import ValueMapConfig
-from objnav_mj.agent.geometry import GridFrame
+from objnav_mj.agent.geometry import GridFrame, cells_of
 from objnav_mj.agent.mapping import FovPatch
 from objnav_mj.constants import SCORE_KEYS, wrap_angle
 
@@ -52,6 +52,13 @@ def fuse(
     cn = np.asarray(conf_new, dtype=np.float64)
     den = cn + cp + eps
     return (cn * vn + cp * vp) / den, (cn * cn + cp * cp) / den
+
+
+def unit_interval(score: float) -> float:
+    """`float(np.clip(score, 0, 1))` (NaN stays NaN, -0.0 stays -0.0) without a numpy call
+    per score."""
+    v = float(score)
+    return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
 
 
 def project_scores(
@@ -115,13 +122,13 @@ class ValueMap:
         cfg = self.config
         if any(scores.get(k) is None for k in SCORE_KEYS):
             return 0
-        clean = {k: float(np.clip(scores[k], 0.0, 1.0)) for k in SCORE_KEYS}
+        clean = {k: unit_interval(scores[k]) for k in SCORE_KEYS}
         h, w = patch.mask.shape
         if cfg.score_projection == "four_sectors" and explored is not None:
             sel = patch.mask | (explored[patch.r0 : patch.r0 + h, patch.c0 : patch.c0 + w] > 0)
         else:
             sel = patch.mask
-        rr, cc = np.nonzero(sel)
+        rr, cc = cells_of(sel)
         if rr.size == 0:
             return 0
         rows = rr + patch.r0

@@ -71,6 +71,9 @@ def map_window(context: PerceptionContext, crop_m: float = DEFAULT_CROP_M) -> np
 def stairs_in_view(context: PerceptionContext, crop_m: float = DEFAULT_CROP_M) -> bool:
     """Whether the map image of this context shows stairs (orange cells): the prompt then
     says what they are (objnav_mj.vlm.prompts.stairs_sentence)."""
+    grid = context.obstacle_map
+    if isinstance(grid, np.ndarray) and grid.dtype == np.uint8 and grid.max(initial=0) < STAIRS:
+        return False  # no stairs anywhere on the map (most steps): no window to cut
     return bool((map_window(context, crop_m) == STAIRS).any())
 
 

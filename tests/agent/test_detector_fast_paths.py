@@ -109,3 +109,15 @@ def test_describe_all_matches_the_whole_mask_figures():
         )
         assert info.region == third
     assert describe_all([], depth) == []
+
+
+def test_median_is_numpys_median():
+    from objnav_mj.agent.detector import median
+
+    rng = np.random.default_rng(1)
+    for n in [*range(1, 40), 999, 1000]:
+        for dtype in (np.float32, np.float64):
+            values = (rng.random(n) * 5.0).astype(dtype)
+            if n % 3 == 0:
+                values = np.round(values, 1)  # ties between the middle elements
+            assert median(values) == float(np.median(values))

@@ -107,3 +107,24 @@ def test_value_map_updates_only_fov_cells():
         == 0
     )
     np.testing.assert_array_equal(before, vm.value)
+
+
+def test_unit_interval_is_numpys_clip():
+    from objnav_mj.agent.value_map import unit_interval
+
+    for score in (-0.0, 0.0, 1.0, -1e-300, 0.5, 2, -3, math.inf, -math.inf, np.float32(0.3), True):
+        got, want = unit_interval(score), float(np.clip(score, 0.0, 1.0))
+        assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
+    assert math.isnan(unit_interval(math.nan))
+
+
+def test_cells_of_is_numpys_nonzero():
+    from objnav_mj.agent.geometry import cells_of
+
+    rng = np.random.default_rng(0)
+    for shape in ((1, 1), (7, 3), (64, 129), (0, 5)):
+        for share in (0.0, 0.1, 1.0):
+            mask = rng.random(shape) < share
+            for got, want in zip(cells_of(mask), np.nonzero(mask), strict=True):
+                np.testing.assert_array_equal(got, want)
+                assert got.dtype == want.dtype

@@ -96,3 +96,23 @@ def test_prompt_hash_changes_with_target():
     a = prompt_sha256(build_prompt("full", "bed", None, True))
     b = prompt_sha256(build_prompt("full", "sofa", None, True))
     assert a != b and len(a) == 64
+
+
+def test_the_history_slot_gives_the_prompt_filled_whole():
+    """`build_prompt` fills a template once and puts each step's history line in its slot:
+    the same text as filling the whole template with that history (`_fill`)."""
+    import random
+
+    from objnav_mj.vlm.prompts import StairsOnMap, _fill
+
+    rng = random.Random(0)
+    words = ["MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "STOP", "look up", "F"]
+    for _ in range(400):
+        level = rng.choice(PROMPT_LEVELS)
+        with_map = rng.random() < 0.5
+        stairs = rng.choice([None, StairsOnMap(None), StairsOnMap(1), StairsOnMap(-2)])
+        history = None if rng.random() < 0.2 else rng.choices(words, k=rng.randint(0, 14))
+        target = rng.choice(["chair", "tv_monitor", "potted_plant"])
+        sentence = "" if history is None else history_sentence(history)
+        want = _fill(level, target, sentence, with_map, stairs)
+        assert build_prompt(level, target, history, with_map, stairs) == want

@@ -52,6 +52,7 @@ def target_name(target: str) -> str:
     return names.get(target, target.replace("_", " "))
 
 
+@lru_cache(maxsize=256)
 def action_phrase(action: str) -> str:
     """An action name from the agent (MOVE_FORWARD, turn_left, F, ...) in prompt words."""
     key = str(action).strip().upper().replace(" ", "_")
@@ -105,6 +106,10 @@ class StairsOnMap:
     storey: int | None = None
 
 
+HISTORY_SLOT = "\x00"
+"""Holds the history line's place while a template is filled once (no text contains it)."""
+
+
 def build_prompt(
     level: str,
     target: str,
@@ -115,9 +120,29 @@ def build_prompt(
     """Fill a template: target name, image/map sentence, and the history (None = not sent).
 
     `stairs` (only with the map): add the stairs sentence after the map legend. Without it the
-    prompt is exactly the one of a map without stairs (recorded exchanges depend on it)."""
-    text = template(level)
+    prompt is exactly the one of a map without stairs (recorded exchanges depend on it). Only
+    the history changes from step to step: the rest is filled once per template and target, and
+    a one-line history goes into its slot (the same text as filling it all again)."""
     history = "" if action_history is None else history_sentence(action_history)
+    around = _around_history(level, target, with_map, stairs)
+    if around is None or not history or "\n" in history or history != history.strip():
+        return _fill(level, target, history, with_map, stairs)
+    head, tail = around
+    return head + history.replace("[TARGET_OBJECT]", target_name(target)) + tail
+
+
+@lru_cache(maxsize=64)
+def _around_history(
+    level: str, target: str, with_map: bool, stairs: StairsOnMap | None
+) -> tuple[str, str] | None:
+    """The filled prompt before and after its history line (None: the template has none)."""
+    parts = _fill(level, target, HISTORY_SLOT, with_map, stairs).split(HISTORY_SLOT)
+    return (parts[0], parts[1]) if len(parts) == 2 else None
+
+
+def _fill(level: str, target: str, history: str, with_map: bool, stairs: StairsOnMap | None) -> str:
+    """`build_prompt` with the history sentence already made ("" = left out)."""
+    text = template(level)
     images = images_sentence(level, with_map)
     if with_map and stairs is not None:
         images += "\n" + stairs_sentence(stairs.storey)
