@@ -60,10 +60,8 @@ def classify_steps(
     b = np.minimum((horizontal[use] / cfg.storeys.stair_bin_m).astype(np.int64), nbins - 1)
     h = height[use]
     # bins x columns: the walks outwards run down axis 0, one vector operation per bin
-    profile = np.full((nbins + 1, cols), -np.inf)
+    profile = _bin_max((b + 1) * cols + col, h, (nbins + 1) * cols).reshape(nbins + 1, cols)
     profile[0] = standing  # the agent's own cell
-    cell, value = _bin_max((b + 1) * cols + col, h)
-    profile.reshape(-1)[cell] = value
     seen = np.isfinite(profile)
     # forward-fill empty bins with the last seen height (no evidence of a change there)
     last = np.maximum.accumulate(np.where(seen, np.arange(nbins + 1)[:, None], 0), axis=0)
@@ -106,19 +104,18 @@ def _max_fall(nbins: int, config: AgentConfig) -> np.ndarray:
 
 
 MM_PER_M = 1000.0
-HEIGHT_OFFSET_MM = 1 << 19  # heights within +-524 m fit in the low 20 bits
+HEIGHT_LIMIT_MM = 1 << 19  # heights are clipped to +-524 m
+NO_POINT = np.iinfo(np.int64).min  # a cell no point fell in
 
 
-def _bin_max(cells: np.ndarray, heights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The highest height (to the millimetre) per cell index: one integer sort instead of
-    `np.maximum.at`, which is several times slower on a frame's points."""
-    mm = np.clip(np.round(heights * MM_PER_M), -HEIGHT_OFFSET_MM, HEIGHT_OFFSET_MM - 1)
-    keys = np.sort(cells.astype(np.int64) << 20 | (mm.astype(np.int64) + HEIGHT_OFFSET_MM))
-    cell = keys >> 20
-    last = np.ones(keys.size, bool)
-    last[:-1] = cell[1:] != cell[:-1]
-    top = keys[last] & ((1 << 20) - 1)
-    return cell[last], (top - HEIGHT_OFFSET_MM) / MM_PER_M
+def _bin_max(cells: np.ndarray, heights: np.ndarray, size: int) -> np.ndarray:
+    """The highest height (to the millimetre) per cell index 0..size-1, -inf where no point:
+    `np.maximum.at` on integer millimetres (numpy's fast path; on floats, or as a sort of
+    the points, several times slower)."""
+    mm = np.clip(np.round(heights * MM_PER_M), -HEIGHT_LIMIT_MM, HEIGHT_LIMIT_MM - 1)
+    top = np.full(size, NO_POINT, np.int64)
+    np.maximum.at(top, cells, mm.astype(np.int64))
+    return np.where(top > NO_POINT, top / MM_PER_M, -np.inf)
 
 
 def floor_drops(
