@@ -113,3 +113,6 @@ class Detection:
     category: str
     confidence: float
     mask: np.ndarray  # bool HxW
+    box: tuple[int, int, int, int] | None = None
+    """(row0, row1, col0, col1), half-open: pixels that hold every True pixel of `mask`, when
+    the detector knows them (readers then look inside it only); None: the whole frame."""

@@ -172,11 +172,17 @@ def _describe(det: Detection, strided_depth: np.ndarray, stride: int) -> Detecti
     """`describe` with the depth already strided; the mask is read inside its bounding box."""
     o = stride // 2
     m = det.mask[o::stride, o::stride]
-    # the columns hit, from the whole rows (contiguous, so one fast OR down the rows)
-    cols = np.flatnonzero(det.mask[o::stride].any(axis=0)[o::stride])
+    i0, i1 = 0, m.shape[0]
+    if det.box is not None:  # the strided rows / cols (o + stride * i) inside the box
+        y0, y1, x0, x1 = det.box
+        i0, j0 = max(-((o - y0) // stride), 0), max(-((o - x0) // stride), 0)
+        i1, j1 = max(-((o - y1) // stride), i0), max(-((o - x1) // stride), j0)
+        cols = j0 + np.flatnonzero(m[i0:i1, j0:j1].any(axis=0))
+    else:  # the columns hit, from the whole rows (contiguous: one fast OR down the rows)
+        cols = np.flatnonzero(det.mask[o::stride].any(axis=0)[o::stride])
     if cols.size:
         c0, c1 = int(cols[0]), int(cols[-1]) + 1
-        rows = np.flatnonzero(m[:, c0:c1].any(axis=1))
+        rows = i0 + np.flatnonzero(m[i0:i1, c0:c1].any(axis=1))
         r0, r1 = int(rows[0]), int(rows[-1]) + 1
         box = m[r0:r1, c0:c1]
         area = int(np.count_nonzero(box)) * stride * stride

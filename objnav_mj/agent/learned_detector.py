@@ -219,7 +219,7 @@ class LearnedDetector:
         """(label index h x w uint8, its probability h x w) at the network's resolution;
         pixels whose best class is under the operating threshold are background (0)."""
         label, conf = self.raw_label_map(rgb, depth)
-        label[conf < self.threshold] = 0
+        np.putmask(label, conf < self.threshold, 0)
         return label, conf
 
     def detect(self, obs: Observation, rng: np.random.Generator) -> list[Detection]:
@@ -278,7 +278,8 @@ def region_detections(
                 small = (comp == j).view(np.uint8)
                 big = cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST).view(bool)
             confidence = region_confidence(conf[y0:y1, x0:x1][box])
-            out.append(Detection(category=labels[k], confidence=confidence, mask=big))
+            pixels = (y0 * sy, y1 * sy, x0 * sx, x1 * sx) if exact else None
+            out.append(Detection(labels[k], confidence, big, pixels))
     return out
 
 

@@ -24,6 +24,7 @@ import logging
 import math
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 from objnav_mj.constants import SCORE_KEYS
@@ -103,6 +104,7 @@ _ACTION_PHRASES: tuple[tuple[str, str], ...] = (
     ),
     (r"\bstop\b", "stop"),
 )
+_VALUE_TOKEN_RE = re.compile(rf"({_NUM})\s*(%|/\s*(\d{{1,3}}(?:\.\d+)?))?$")
 _YES = re.compile(r"^(?:yes|y|true|likely|very likely|possibly|probably|high|medium|moderate)\b")
 _NO = re.compile(r"^(?:no|n|false|not|unlikely|very unlikely|low|none|impossible)\b")
 
@@ -168,7 +170,7 @@ def _value_of(raw: str) -> tuple[float, str] | None:
     raw = raw.strip().lower()
     if raw in _WORD_SCORES or re.sub(r"\s+", " ", raw) in _WORD_SCORES:
         return _WORD_SCORES[re.sub(r"\s+", " ", raw)], "word"
-    m = re.match(rf"({_NUM})\s*(%|/\s*(\d{{1,3}}(?:\.\d+)?))?$", raw)
+    m = _VALUE_TOKEN_RE.match(raw)
     if not m:
         return None
     value = float(m.group(1))
@@ -241,26 +243,34 @@ def _action_in(phrase: str) -> str | None:
 def _field_value(text: str, label: str) -> str | None:
     """The text after `label ... :` up to the end of the line (or the next line if empty);
     else, for a heading-style label alone on its line, the next line."""
-    m = re.search(
-        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s)[ \t]*([^\n]*)"
-        r"(?:\n[ \t]*-?[ \t]*([^\n]*))?",
-        text,
-        re.IGNORECASE,
-    )
+    inline, heading = _field_patterns(label)
+    m = inline.search(text)
     if m:
         value = m.group(1).strip(" \t*_\"'[]")
         if not value and m.group(2):
             value = m.group(2).strip(" \t*_\"'[]")
         if value:
             return value
-    m = re.search(
-        rf"(?m:^[ \t\d.)\-]*(?:{label})[^\n:?]{{0,60}}\??[ \t]*\n[ \t]*-?[ \t]*([^\n]+))",
-        text,
-        re.IGNORECASE,
-    )
+    m = heading.search(text)
     if m:
         return m.group(1).strip(" \t*_\"'[]") or None
     return None
+
+
+@lru_cache(maxsize=64)
+def _field_patterns(label: str) -> tuple[re.Pattern[str], re.Pattern[str]]:
+    """`_field_value`'s two patterns for a label (`label: value`, and a heading line followed
+    by its value), compiled once per label."""
+    inline = re.compile(
+        rf"(?:{label})[^\n:]{{0,60}}?(?:\?\s*:?|:|\s-\s)[ \t]*([^\n]*)"
+        r"(?:\n[ \t]*-?[ \t]*([^\n]*))?",
+        re.IGNORECASE,
+    )
+    heading = re.compile(
+        rf"(?m:^[ \t\d.)\-]*(?:{label})[^\n:?]{{0,60}}\??[ \t]*\n[ \t]*-?[ \t]*([^\n]+))",
+        re.IGNORECASE,
+    )
+    return inline, heading
 
 
 def _yes_no(value: str | None) -> bool | None:

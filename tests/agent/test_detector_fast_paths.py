@@ -121,3 +121,27 @@ def test_median_is_numpys_median():
             if n % 3 == 0:
                 values = np.round(values, 1)  # ties between the middle elements
             assert median(values) == float(np.median(values))
+
+
+def test_a_detections_box_holds_its_mask_and_changes_no_description():
+    """The learned detector's regions carry the pixel box that holds their mask; describing
+    inside the box gives the figures of describing the whole frame, for any stride."""
+    import dataclasses
+
+    names = ("background", "a", "b", "c", "d", "e")
+    _, depth = _frame(7)
+    for seed in range(4):
+        label, conf = _labels(seed)
+        dets = region_detections(label, conf, names, 8, (480, 640))
+        assert dets and all(d.box is not None for d in dets)
+        for det in dets:
+            r0, r1, c0, c1 = det.box
+            assert det.mask[r0:r1, c0:c1].sum() == det.mask.sum()
+        whole = [dataclasses.replace(d, box=None) for d in dets]
+        for stride in (1, 2, 3, 4):
+            boxed, plain = describe_all(dets, depth, stride), describe_all(whole, depth, stride)
+            for a, b in zip(boxed, plain, strict=True):
+                assert (a.pixel_area, a.region, a.column) == (b.pixel_area, b.region, b.column)
+                assert a.distance == b.distance or (np.isnan(a.distance) and np.isnan(b.distance))
+    # not a whole-number scale: no box
+    assert all(d.box is None for d in region_detections(label, conf, names, 8, (300, 500)))
