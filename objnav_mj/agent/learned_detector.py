@@ -80,19 +80,37 @@ def prepare_frame(
 
     Nearest depth keeps the sensor's 0 = invalid pixels from bleeding into their neighbours.
     At a whole-number scale (the camera's 640 x 480 to the net's 160 x 120) both take a faster
-    route to the same pixels: area averaging in float32, where every block mean is exact, then
-    rounded half to even as OpenCV's uint8 path rounds; nearest depth as a strided slice.
+    route to the same pixels: nearest depth as a strided slice; the colour block means from
+    exact integer block sums (`block_mean`), rounded half to even as OpenCV's uint8 path
+    rounds.
     """
     w, h = int(width), int(height)
     sy, sx = depth.shape[0] // h, depth.shape[1] // w
     if (sy * h, sx * w) == depth.shape[:2] == rgb.shape[:2] and rgb.dtype == np.uint8:
-        mean = cv2.resize(rgb.astype(np.float32), (w, h), interpolation=cv2.INTER_AREA)
-        small_rgb = np.rint(mean).astype(np.uint8)
         small_depth = np.ascontiguousarray(depth[::sy, ::sx], dtype=np.float32)
-        return small_rgb, small_depth
+        if sy == sx and sy in (2, 4):
+            return block_mean(rgb, sy), small_depth
+        mean = cv2.resize(rgb.astype(np.float32), (w, h), interpolation=cv2.INTER_AREA)
+        return np.rint(mean).astype(np.uint8), small_depth
     small_rgb = cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
     small_depth = nearest_resize(depth.astype(np.float32), w, h)
     return small_rgb, small_depth
+
+
+def block_mean(rgb: np.ndarray, scale: int) -> np.ndarray:
+    """uint8 means of scale x scale blocks (scale 2 or 4), rounded half to even.
+
+    OpenCV halves a uint16 image fast and rounds each 2 x 2 mean as (sum + 2) >> 2: with the
+    values multiplied by 4 first that is the block's exact sum, and halving twice gives the
+    exact 4 x 4 sums (at most 16 x 255 x 4, within uint16)."""
+    total = rgb.astype(np.uint16)
+    for _ in range(scale.bit_length() - 1):
+        total <<= 2
+        h, w = total.shape[0] // 2, total.shape[1] // 2
+        total = cv2.resize(total, (w, h), interpolation=cv2.INTER_AREA)
+    bits = 2 * (scale.bit_length() - 1)  # the block has 2 ** bits pixels
+    half = (1 << (bits - 1)) - 1
+    return ((total + half + ((total >> bits) & 1)) >> bits).astype(np.uint8)
 
 
 def network_input(rgb: np.ndarray, depth: np.ndarray) -> np.ndarray:
