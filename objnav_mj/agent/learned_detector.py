@@ -284,18 +284,18 @@ def region_detections(
             x0, y0 = int(stats[j, cv2.CC_STAT_LEFT]), int(stats[j, cv2.CC_STAT_TOP])
             x1 = x0 + int(stats[j, cv2.CC_STAT_WIDTH])
             y1 = y0 + int(stats[j, cv2.CC_STAT_HEIGHT])
-            box = comp[y0:y1, x0:x1] == j  # the region's pixels all lie in its box
+            in_box = comp[y0:y1, x0:x1] == j  # the region's pixels all lie in its box
             if exact:
                 big = np.zeros((h, w), bool)
                 big[y0 * sy : y1 * sy, x0 * sx : x1 * sx] = cv2.resize(
-                    box.view(np.uint8),
+                    in_box.view(np.uint8),
                     ((x1 - x0) * sx, (y1 - y0) * sy),
                     interpolation=cv2.INTER_NEAREST,
                 ).view(bool)
             else:
                 small = (comp == j).view(np.uint8)
                 big = cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST).view(bool)
-            confidence = region_confidence(conf[y0:y1, x0:x1][box])
+            confidence = region_confidence(conf[y0:y1, x0:x1][in_box])
             pixels = (y0 * sy, y1 * sy, x0 * sx, x1 * sx) if exact else None
             out.append(Detection(labels[k], confidence, big, pixels))
     return out

@@ -68,13 +68,18 @@ def map_window(context: PerceptionContext, crop_m: float = DEFAULT_CROP_M) -> np
     return _crop(grid.astype(np.uint8), (int(centre[0]), int(centre[1])), half, UNKNOWN)
 
 
+def has_stairs(grid: np.ndarray) -> bool:
+    """Whether any cell of an obstacle map is stairs."""
+    return bool((grid == STAIRS).any())
+
+
 def stairs_in_view(context: PerceptionContext, crop_m: float = DEFAULT_CROP_M) -> bool:
     """Whether the map image of this context shows stairs (orange cells): the prompt then
     says what they are (objnav_mj.vlm.prompts.stairs_sentence)."""
     grid = context.obstacle_map
-    if isinstance(grid, np.ndarray) and grid.dtype == np.uint8 and grid.max(initial=0) < STAIRS:
+    if isinstance(grid, np.ndarray) and grid.dtype == np.uint8 and not has_stairs(grid):
         return False  # no stairs anywhere on the map (most steps): no window to cut
-    return bool((map_window(context, crop_m) == STAIRS).any())
+    return has_stairs(map_window(context, crop_m))
 
 
 def render_map_image(

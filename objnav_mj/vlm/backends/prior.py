@@ -33,7 +33,7 @@ from objnav_mj.safe_yaml import load_yaml_text
 from objnav_mj.seeding import stable_hash
 from objnav_mj.vlm.backends.answer_text import full_cot_answer, text_reply
 from objnav_mj.vlm.base import PerceptionContext, RegionDetection, VLMError, VLMReply, VLMRequest
-from objnav_mj.vlm.map_image import OBSTACLE, STAIRS, UNKNOWN
+from objnav_mj.vlm.map_image import OBSTACLE, STAIRS, UNKNOWN, has_stairs
 from objnav_mj.vlm.prompts import action_phrase, target_name
 
 PRIOR_NAME = "prior-scorer (no VLM)"
@@ -265,7 +265,7 @@ def stairs_in_thirds(
     stair cells before an obstacle within `max_ray_m`; all 0 without a map."""
     out = {r: 0.0 for r in REGIONS}
     grid, cell = context.obstacle_map, context.agent_cell
-    if grid is None or cell is None or not (grid == STAIRS).any():
+    if grid is None or cell is None or not has_stairs(grid):
         return out
     half = math.radians(fov_deg) / 2.0
     edges = {"left": (half / 3, half), "center": (-half / 3, half / 3), "right": (-half, -half / 3)}

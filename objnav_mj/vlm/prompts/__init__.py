@@ -124,8 +124,9 @@ def build_prompt(
     the history changes from step to step: the rest is filled once per template and target, and
     a one-line history goes into its slot (the same text as filling it all again)."""
     history = "" if action_history is None else history_sentence(action_history)
-    around = _around_history(level, target, with_map, stairs)
-    if around is None or not history or "\n" in history or history != history.strip():
+    one_line = bool(history) and "\n" not in history and history == history.strip()
+    around = _around_history(level, target, with_map, stairs) if one_line else None
+    if around is None:
         return _fill(level, target, history, with_map, stairs)
     head, tail = around
     return head + history.replace("[TARGET_OBJECT]", target_name(target)) + tail
